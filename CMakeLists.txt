@@ -1,0 +1,60 @@
+cmake_minimum_required(VERSION 3.16)
+project(furrow VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Benchmark harness for DMP learning by demonstration on a MuJoCo Tiago")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FURROW_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FURROW_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
+option(FURROW_WERROR "Treat compiler warnings as errors (CI)" OFF)
+option(FURROW_INIT_WITH_NAN "Initialise Eigen matrices with NaN to expose uninitialised reads" OFF)
+
+# every dependency is a Debian 12 package; ./furrow installs the missing ones
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)   # libeigen3-dev
+find_package(urdfdom REQUIRED)                # liburdfdom-dev
+find_package(mujoco 2.2.2 REQUIRED)           # libmujoco-dev
+# Debian's mujocoConfig.cmake lists /usr/include/libqhull_r/, which exists only with libqhull-dev;
+# MuJoCo's public headers never include qhull, so drop the path instead of installing it.
+get_target_property(_furrow_mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+list(FILTER _furrow_mujoco_includes EXCLUDE REGEX "libqhull_r")
+set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_furrow_mujoco_includes}")
+find_package(yaml-cpp REQUIRED)               # libyaml-cpp-dev
+find_package(nlohmann_json 3 REQUIRED)        # nlohmann-json3-dev
+find_package(CLI11 REQUIRED)                  # libcli11-dev
+find_package(PNG REQUIRED)                    # libpng-dev
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)   # libosmesa6-dev
+
+# warnings for furrow's own targets
+add_library(furrow_warnings INTERFACE)
+target_compile_options(furrow_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       -Wnon-virtual-dtor -Wconversion-null)
+if(FURROW_WERROR)
+  target_compile_options(furrow_warnings INTERFACE -Werror)
+endif()
+
+set(FURROW_MODEL_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models" CACHE PATH "furrow's models/ folder")
+
+add_subdirectory(planner)
+add_subdirectory(planner/kinematics)
+add_subdirectory(sim)
+add_subdirectory(experiments)
+
+if(FURROW_BUILD_TESTS)
+  find_package(GTest REQUIRED)                # libgtest-dev
+  include(GoogleTest)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(FURROW_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)            # libbenchmark-dev
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,20 @@
+#pragma once
+/// \file cli.h
+/// The furrow command line: each group of subcommands registers itself on the CLI11 app.
+/// Commands throw furrow::Error for bad input; main() prints it and exits with code 2.
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace furrow::cli {
+
+/// `furrow dmp fit|rollout|generalize`: DMPs on the user's own CSV data.
+void add_dmp_commands(CLI::App& app);
+
+/// `furrow run`: the main job.
+void add_run_command(CLI::App& app);
+
+/// Prints "furrow: warning: <text>" on stderr.
+void warn(const std::string& text);
+
+}  // namespace furrow::cli

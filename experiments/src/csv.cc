@@ -1,0 +1,162 @@
+#include "furrow/experiments/csv.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <vector>
+
+#include "furrow/planner/error.h"
+
+namespace furrow::io {
+namespace {
+
+std::string trim(const std::string& s) {
+  const char* ws = " \t\r\n";
+  const size_t a = s.find_first_not_of(ws);
+  if (a == std::string::npos) return "";
+  return s.substr(a, s.find_last_not_of(ws) - a + 1);
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, ',')) cells.push_back(trim(cell));
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+}  // namespace
+
+std::string format_double(double value) {
+  char buf[64];
+  const auto result = std::to_chars(buf, buf + sizeof(buf), value);
+  return std::string(buf, result.ptr);
+}
+
+Trajectory read_trajectory_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": cannot open file (" + std::strerror(errno) + ")");
+  const auto fail = [&](int line, const std::string& what) {
+    throw Error(path + ": line " + std::to_string(line) + ": " + what);
+  };
+
+  // header
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!trim(line).empty()) break;
+  }
+  if (trim(line).empty()) throw Error(path + ": empty file, expected a header 't,<dof names>'");
+  const std::vector<std::string> header = split(trim(line));
+  if (header.front() != "t") {
+    fail(line_no, "column 1: expected the header 't', got '" + header.front() + "'");
+  }
+  if (header.size() < 2) fail(line_no, "expected at least one DoF column after 't'");
+  std::set<std::string> seen;
+  for (size_t c = 0; c < header.size(); ++c) {
+    if (header[c].empty()) fail(line_no, "column " + std::to_string(c + 1) + " has no name");
+    if (!seen.insert(header[c]).second) fail(line_no, "duplicate column '" + header[c] + "'");
+  }
+
+  // rows
+  const size_t n_cols = header.size();
+  std::vector<double> data;
+  std::vector<int> row_lines;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (trim(line).empty()) continue;
+    const std::vector<std::string> cells = split(trim(line));
+    if (cells.size() != n_cols) {
+      fail(line_no, "expected " + std::to_string(n_cols) + " cells, got " +
+                        std::to_string(cells.size()) + " (ragged row)");
+    }
+    for (size_t c = 0; c < n_cols; ++c) {
+      const std::string& cell = cells[c];
+      double v = 0.0;
+      const auto r = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+      const bool numeric = !cell.empty() && r.ec == std::errc() && r.ptr == cell.data() + cell.size();
+      if (!numeric) {
+        fail(line_no, "column '" + header[c] + "': expected a number, got '" + cell + "'");
+      }
+      if (!std::isfinite(v)) {
+        fail(line_no, "column '" + header[c] + "': value is " + cell + ", expected a finite number");
+      }
+      data.push_back(v);
+    }
+    row_lines.push_back(line_no);
+  }
+
+  const int n = static_cast<int>(row_lines.size());
+  if (n < kMinCsvSamples) {
+    throw Error(path + ": expected at least " + std::to_string(kMinCsvSamples) +
+                " samples, got " + std::to_string(n));
+  }
+  Trajectory traj;
+  traj.names.assign(header.begin() + 1, header.end());
+  traj.t.resize(n);
+  traj.values.resize(n, static_cast<Eigen::Index>(n_cols - 1));
+  for (int k = 0; k < n; ++k) {
+    traj.t(k) = data[k * n_cols];
+    for (size_t c = 1; c < n_cols; ++c) traj.values(k, static_cast<Eigen::Index>(c - 1)) = data[k * n_cols + c];
+  }
+
+  // time: strictly increasing and uniform
+  const double step0 = traj.t(1) - traj.t(0);
+  for (int k = 1; k < n; ++k) {
+    const double step = traj.t(k) - traj.t(k - 1);
+    if (!(step > 0.0)) {
+      fail(row_lines[k], "column 't': time " + format_double(traj.t(k)) +
+                             " is not greater than the previous " + format_double(traj.t(k - 1)));
+    }
+    if (std::abs(step - step0) > kUniformStepRelTol * step0) {
+      fail(row_lines[k], "column 't': step " + format_double(step) + " s differs from the first " +
+                             format_double(step0) + " s (samples must be uniformly spaced)");
+    }
+  }
+  return traj;
+}
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw Error(path + ": cannot write (" + std::strerror(errno) + ")");
+    out << text;
+    out.flush();
+    if (!out) {
+      std::remove(tmp.c_str());
+      throw Error(path + ": write failed (" + std::strerror(errno) + ")");
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    std::remove(tmp.c_str());
+    throw Error(path + ": cannot rename the temporary file into place (" + why + ")");
+  }
+}
+
+void write_trajectory_csv(const std::string& path, const Trajectory& trajectory) {
+  std::string text = "t";
+  for (const std::string& name : trajectory.names) text += "," + name;
+  text += "\n";
+  for (int k = 0; k < trajectory.n_samples(); ++k) {
+    text += format_double(trajectory.t(k));
+    for (int c = 0; c < trajectory.n_columns(); ++c) {
+      text += ",";
+      text += format_double(trajectory.values(k, c));
+    }
+    text += "\n";
+  }
+  write_file_atomically(path, text);
+}
+
+}  // namespace furrow::io

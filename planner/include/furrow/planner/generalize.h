@@ -1,0 +1,84 @@
+#pragma once
+/// \file generalize.h
+/// Generalisation methods: turn fitted demonstrations into a DMP for a new target.
+///
+/// Each method is one class behind `Method`. A method is given the examples it may use (the
+/// suite decides which demonstrations form its database) and a query, and returns the DMP to
+/// roll out, with the warnings and flags it raised. Examples must be fitted with the method's
+/// own `formulation()`.
+///
+/// | id              | examples | rule |
+/// |-----------------|----------|------|
+/// | conventional-1  | 1        | Ijspeert: same weights, new y0 and g; f scales with x(g - y0) (Eq. 2) |
+/// | conventional-db | M >= 1   | the example whose target is nearest (Euclidean) to the query's, then as conventional-1 |
+/// | proposed-2      | 2        | relative weights, Eq. (8) per DoF: w(g) = w0 + (w2 - w0)/(g2 - g0) (g - g0) |
+/// | pastor2009-1    | 1        | Hoffmann/Pastor 2009: same weights, new y0 and g, no (g - y0) amplification |
+///
+/// Weight lambda. Eq. (8) gives every position DoF its own weight
+/// lambda_d = (g_d - g0_d) / (g2_d - g0_d). What has no coordinate of its own (the orientation goal
+/// when the query does not give one, tau, and a DoF whose two demo goals coincide) uses the
+/// lambda of the query target projected onto the line through the two example targets:
+/// lambda = (t - t0).(t2 - t0) / |t2 - t0|^2. A DoF with g2 == g0 therefore interpolates with that
+/// projected lambda (psi0 when the two targets coincide too), and says so in a warning.
+/// Targets outside the demonstrated range are extrapolated (never clipped) and flagged.
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "furrow/planner/dmp.h"
+
+namespace furrow::generalize {
+
+/// A fitted demonstration, labelled by the task target it was demonstrated for.
+struct Example {
+  Eigen::VectorXd target;  ///< task target of the demo (n_target), e.g. (x, y, z) [m]
+  dmp::DmpParams dmp;      ///< fitted with the method's formulation
+};
+
+/// What to plan for.
+struct Query {
+  Eigen::VectorXd target;  ///< new task target (n_target), same space as Example::target
+  Eigen::VectorXd y0;      ///< start of the position DoFs (n_dofs)
+  Eigen::VectorXd g;       ///< goal of the position DoFs (n_dofs)
+  std::optional<Eigen::Quaterniond> q0;  ///< start orientation; default: the example's
+  std::optional<Eigen::Quaterniond> qg;  ///< goal orientation; default: method-specific
+};
+
+/// A planned DMP and what the method had to say about it.
+struct Generalization {
+  dmp::DmpParams dmp;                 ///< ready to roll out
+  std::vector<std::string> warnings;  ///< equal demo goals, extrapolation, ...
+  bool extrapolated = false;          ///< the query target lies outside the demonstrated range
+  std::vector<int> examples_used;     ///< indices into the examples given
+};
+
+/// One generalisation method.
+class Method {
+ public:
+  virtual ~Method() = default;
+  /// The method id, e.g. "proposed-2".
+  virtual std::string id() const = 0;
+  /// Formulation its examples must be fitted with.
+  virtual dmp::Formulation formulation() const = 0;
+  /// Number of examples it needs, or 0 for "one or more".
+  virtual int examples_required() const = 0;
+  /// Plan for `query`. Throws furrow::Error for a wrong number of examples, mismatched examples
+  /// (DoFs, kernels, formulation) or a query of the wrong size.
+  virtual Generalization generalize(const std::vector<Example>& examples,
+                                    const Query& query) const = 0;
+};
+
+/// The ids make_method accepts.
+std::vector<std::string> method_ids();
+/// A method by id; throws furrow::Error listing the valid ids.
+std::unique_ptr<Method> make_method(const std::string& id);
+
+/// Projection weight of `target` on the line from t0 to t2 (0 at t0, 1 at t2), unclipped.
+/// Returns 0 when t0 == t2.
+double projection_weight(const Eigen::VectorXd& t0, const Eigen::VectorXd& t2,
+                         const Eigen::VectorXd& target);
+
+}  // namespace furrow::generalize

@@ -1,0 +1,17 @@
+# furrow_kinematics: robot chains from URDF (urdfdom) + Eigen. No MuJoCo.
+file(GLOB FURROW_KINEMATICS_SOURCES CONFIGURE_DEPENDS src/*.cc)
+if(FURROW_KINEMATICS_SOURCES)
+  add_library(furrow_kinematics ${FURROW_KINEMATICS_SOURCES})
+else()
+  add_library(furrow_kinematics INTERFACE)
+endif()
+add_library(furrow::kinematics ALIAS furrow_kinematics)
+if(FURROW_KINEMATICS_SOURCES)
+  target_include_directories(furrow_kinematics PUBLIC include)
+  target_include_directories(furrow_kinematics SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
+  target_link_libraries(furrow_kinematics PUBLIC furrow_planner Eigen3::Eigen
+                        PRIVATE ${urdfdom_LIBRARIES} furrow_warnings)
+else()
+  target_include_directories(furrow_kinematics INTERFACE include)
+  target_link_libraries(furrow_kinematics INTERFACE furrow_planner)
+endif()

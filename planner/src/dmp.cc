@@ -1,0 +1,360 @@
+#include "furrow/planner/dmp.h"
+
+#include <cmath>
+#include <string>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "furrow/planner/quaternion.h"
+
+namespace furrow::dmp {
+namespace {
+
+constexpr int kMinSamples = 10;
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.9g", v);
+  return buf;
+}
+
+/// First and second derivatives of uniformly sampled y, second-order accurate everywhere
+/// (central differences inside, one-sided three/four-point stencils at the ends).
+void derivatives(const Eigen::Ref<const Eigen::VectorXd>& y, double dt, Eigen::VectorXd& yd,
+                 Eigen::VectorXd& ydd) {
+  const Eigen::Index n = y.size();
+  yd.resize(n);
+  ydd.resize(n);
+  for (Eigen::Index k = 1; k + 1 < n; ++k) {
+    yd(k) = (y(k + 1) - y(k - 1)) / (2.0 * dt);
+    ydd(k) = (y(k + 1) - 2.0 * y(k) + y(k - 1)) / (dt * dt);
+  }
+  yd(0) = (-3.0 * y(0) + 4.0 * y(1) - y(2)) / (2.0 * dt);
+  yd(n - 1) = (3.0 * y(n - 1) - 4.0 * y(n - 2) + y(n - 3)) / (2.0 * dt);
+  ydd(0) = (2.0 * y(0) - 5.0 * y(1) + 4.0 * y(2) - y(3)) / (dt * dt);
+  ydd(n - 1) = (2.0 * y(n - 1) - 5.0 * y(n - 2) + 4.0 * y(n - 3) - y(n - 4)) / (dt * dt);
+}
+
+/// Per-kernel locally weighted regression, Eq. (6), with epsilon = x for every DoF:
+/// w_i = sum_t Psi_i x f_t / sum_t Psi_i x^2. Returns (n_dofs x n_basis).
+Eigen::MatrixXd lwr(const Eigen::MatrixXd& psi, const Eigen::VectorXd& x,
+                    const Eigen::MatrixXd& f_target) {
+  // psi: (n_basis x n_samples); f_target: (n_samples x n_dofs)
+  const Eigen::VectorXd denominator = psi * x.cwiseAbs2();
+  const Eigen::MatrixXd numerator = psi * (x.asDiagonal() * f_target);
+  return (numerator.array().colwise() / denominator.array()).transpose();
+}
+
+/// Position input u at phase x for forcing value F (see dmp.h).
+inline double position_input(Formulation formulation, double forcing, double x, double amplitude,
+                             double k) {
+  switch (formulation) {
+    case Formulation::kIjspeert: return forcing * x * amplitude;
+    case Formulation::kRelative: return forcing * x;
+    case Formulation::kPastor2009: return k * x * (forcing - amplitude);
+  }
+  return 0.0;
+}
+
+/// Both inputs (positions into state.u_next, orientation into state.u_o_next) at phase x.
+void inputs_at(const DmpParams& p, double x, DmpState& s) {
+  p.basis.activations(x, s.psi);
+  const double psi_sum = s.psi.sum();
+  const double k = p.alpha_y * p.beta_y;
+  s.u_next.noalias() = p.weights * s.psi;
+  for (int d = 0; d < p.n_dofs(); ++d) {
+    s.u_next(d) = position_input(p.formulation, s.u_next(d) / psi_sum, x, p.g(d) - p.y0(d), k);
+  }
+  if (p.has_orientation()) {
+    s.u_o_next.noalias() = p.orientation_weights * s.psi;
+    s.u_o_next *= x / psi_sum;
+  }
+}
+
+}  // namespace
+
+const char* to_string(Formulation formulation) {
+  switch (formulation) {
+    case Formulation::kIjspeert: return "ijspeert";
+    case Formulation::kRelative: return "relative";
+    case Formulation::kPastor2009: return "pastor2009";
+  }
+  return "?";
+}
+
+Formulation parse_formulation(const std::string& name) {
+  for (Formulation f : {Formulation::kIjspeert, Formulation::kRelative, Formulation::kPastor2009}) {
+    if (name == to_string(f)) return f;
+  }
+  throw Error("formulation: expected ijspeert, relative or pastor2009, got '" + name + "'");
+}
+
+std::vector<std::string> DmpParams::column_names() const {
+  std::vector<std::string> names = dof_names;
+  if (has_orientation()) {
+    names.insert(names.begin() + orientation_column, {"qw", "qx", "qy", "qz"});
+  }
+  return names;
+}
+
+void DmpParams::validate() const {
+  const int n = n_dofs();
+  const auto field = [](const std::string& what) { throw Error("DMP " + what); };
+  if (!(tau > 0.0) || !std::isfinite(tau)) field("tau " + num(tau) + " [s] must be > 0");
+  if (!(dt > 0.0) || !std::isfinite(dt)) field("dt " + num(dt) + " [s] must be > 0");
+  if (!(alpha_y > 0.0) || !(beta_y > 0.0) || !(alpha_x > 0.0)) {
+    field("gains alpha_y, beta_y, alpha_x must be > 0");
+  }
+  if (basis.size() < 2 || basis.widths.size() != basis.centers.size()) {
+    field("basis: expected >= 2 kernels with one width each");
+  }
+  if (y0.size() != n || g.size() != n) {
+    field("y0/g: expected " + std::to_string(n) + " values, got " + std::to_string(y0.size()) +
+          "/" + std::to_string(g.size()));
+  }
+  if (weights.rows() != n || weights.cols() != basis.size()) {
+    field("weights: expected " + std::to_string(n) + " x " + std::to_string(basis.size()) +
+          ", got " + std::to_string(weights.rows()) + " x " + std::to_string(weights.cols()));
+  }
+  for (int d = 0; d < n; ++d) {
+    if (!std::isfinite(y0(d))) field("y0 of DoF '" + dof_names[d] + "' is " + num(y0(d)));
+    if (!std::isfinite(g(d))) field("goal of DoF '" + dof_names[d] + "' is " + num(g(d)));
+  }
+  if (!weights.allFinite()) field("weights contain a non-finite value");
+  if (has_orientation()) {
+    if (orientation_column > n) field("orientation column out of range");
+    if (orientation_weights.rows() != 3 || orientation_weights.cols() != basis.size()) {
+      field("orientation weights: expected 3 x " + std::to_string(basis.size()));
+    }
+    if (!orientation_weights.allFinite() || !q0.coeffs().allFinite() ||
+        !qg.coeffs().allFinite()) {
+      field("orientation contains a non-finite value");
+    }
+    if (std::abs(q0.norm() - 1.0) > 1e-6 || std::abs(qg.norm() - 1.0) > 1e-6) {
+      field("start/goal quaternion is not unit (|q0| = " + num(q0.norm()) + ", |qg| = " +
+            num(qg.norm()) + ")");
+    }
+  }
+}
+
+DmpParams fit(const Trajectory& demo, const DmpConfig& config) {
+  const int n_samples = demo.n_samples();
+  if (n_samples < kMinSamples) {
+    throw Error("demo: expected at least " + std::to_string(kMinSamples) + " samples, got " +
+                std::to_string(n_samples));
+  }
+  if (!demo.values.allFinite()) throw Error("demo: contains a non-finite value");
+
+  DmpParams p;
+  p.formulation = config.formulation;
+  p.alpha_y = config.alpha_y;
+  p.beta_y = config.beta_y;
+  p.alpha_x = alpha_x_for(config.x_end);
+  p.tau = demo.duration();
+  p.basis = Basis::equally_spaced_in_time(config.n_basis, p.alpha_x);
+  p.dt = demo.dt();
+  const double dt = p.dt;
+  const double tau = p.tau;
+
+  // phase and raw kernel activations at every sample
+  Eigen::VectorXd x(n_samples);
+  for (int k = 0; k < n_samples; ++k) x(k) = std::exp(-p.alpha_x * (demo.t(k) - demo.t(0)) / tau);
+  Eigen::MatrixXd psi(p.basis.size(), n_samples);
+  for (int k = 0; k < n_samples; ++k) {
+    for (int i = 0; i < p.basis.size(); ++i) psi(i, k) = p.basis.value(i, x(k));
+  }
+
+  // position DoFs: forcing-term targets, Eq. (5)
+  const std::vector<int> columns = demo.position_columns();
+  const int n = static_cast<int>(columns.size());
+  p.dof_names.resize(n);
+  p.y0.resize(n);
+  p.g.resize(n);
+  Eigen::MatrixXd f_target(n_samples, n);
+  Eigen::VectorXd yd, ydd;
+  const double k_spring = p.alpha_y * p.beta_y;
+  for (int d = 0; d < n; ++d) {
+    const auto y = demo.values.col(columns[d]);
+    p.dof_names[d] = demo.names[columns[d]];
+    p.y0(d) = y(0);
+    p.g(d) = y(n_samples - 1);
+    derivatives(y, dt, yd, ydd);
+    const double amplitude = p.g(d) - p.y0(d);
+    for (int k = 0; k < n_samples; ++k) {
+      const double spring = p.alpha_y * (p.beta_y * (p.g(d) - y(k)) - tau * yd(k));
+      if (p.formulation == Formulation::kPastor2009) {
+        f_target(k, d) = (tau * tau * ydd(k) + p.alpha_y * tau * yd(k)) / k_spring -
+                         (p.g(d) - y(k)) + amplitude * x(k);
+      } else {
+        f_target(k, d) = tau * tau * ydd(k) - spring;
+      }
+    }
+    if (p.formulation == Formulation::kIjspeert && std::abs(amplitude) < kDegenerateAmplitude) {
+      throw DegenerateDofError("DoF '" + p.dof_names[d] + "': start equals goal (" +
+                                   num(p.y0(d)) + "); the Ijspeert scaling x(g - y0) of Eq. 2 is "
+                                   "undefined there (use --formulation relative or pastor2009)",
+                               p.dof_names[d]);
+    }
+  }
+  p.weights = lwr(psi, x, f_target);
+  if (p.formulation == Formulation::kIjspeert) {
+    // epsilon = x (g - y0): same regression, divided by the demo amplitude
+    for (int d = 0; d < n; ++d) p.weights.row(d) /= (p.g(d) - p.y0(d));
+  }
+
+  // orientation DoFs (Ude 2014)
+  p.orientation_column = demo.orientation_column();
+  if (p.has_orientation()) {
+    std::vector<Eigen::Quaterniond> q(n_samples);
+    for (int k = 0; k < n_samples; ++k) {
+      const auto row = demo.values.row(k);
+      const int c = p.orientation_column;
+      q[k] = Eigen::Quaterniond(row(c), row(c + 1), row(c + 2), row(c + 3));
+      if (q[k].norm() < 1e-9) {
+        throw Error("demo: quaternion at sample " + std::to_string(k) + " has zero norm");
+      }
+      q[k].normalize();
+      if (k > 0 && q[k].dot(q[k - 1]) < 0.0) q[k].coeffs() *= -1.0;  // keep one hemisphere
+    }
+    p.q0 = q.front();
+    p.qg = q.back();
+    Eigen::MatrixXd omega(n_samples, 3);
+    for (int k = 0; k < n_samples; ++k) {
+      const int a = std::max(k - 1, 0), b = std::min(k + 1, n_samples - 1);
+      omega.row(k) = quat::rotation_between(q[a], q[b]).transpose() / ((b - a) * dt);
+    }
+    Eigen::MatrixXd f_o(n_samples, 3);
+    for (int k = 0; k < n_samples; ++k) {
+      const int a = std::max(k - 1, 0), b = std::min(k + 1, n_samples - 1);
+      const Eigen::Vector3d omega_d = (omega.row(b) - omega.row(a)).transpose() / ((b - a) * dt);
+      const Eigen::Vector3d spring =
+          p.alpha_y * (p.beta_y * quat::rotation_between(q[k], p.qg) -
+                       tau * omega.row(k).transpose());
+      f_o.row(k) = (tau * tau * omega_d - spring).transpose();
+    }
+    p.orientation_weights = lwr(psi, x, f_o);
+  }
+  return p;
+}
+
+DmpState::DmpState(const DmpParams& params, double step) : dt(step) {
+  const int n = params.n_dofs();
+  y.resize(n);
+  z.resize(n);
+  ydd.resize(n);
+  u.resize(n);
+  u_next.resize(n);
+  psi.resize(params.basis.size());
+
+  // exact discretisation of s' = A s + B u with u linear over the step:
+  // expm([[A h, B h, 0], [0, 0, 1], [0, 0, 0]]) = [[Phi, Gamma0, Gamma1], [0, 1, 1], [0, 0, 1]]
+  const double tau = params.tau;
+  Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
+  m(0, 1) = step / tau;
+  m(1, 0) = -params.alpha_y * params.beta_y * step / tau;
+  m(1, 1) = -params.alpha_y * step / tau;
+  m(1, 2) = step / tau;
+  m(2, 3) = 1.0;
+  const Eigen::Matrix4d e = m.exp();
+  phi = e.topLeftCorner<2, 2>();
+  gamma0 = e.block<2, 1>(0, 2);
+  gamma1 = e.block<2, 1>(0, 3);
+  phase_decay = std::exp(-params.alpha_x * step / tau);
+  reset(params);
+}
+
+void DmpState::reset(const DmpParams& params) {
+  t = 0.0;
+  x = 1.0;
+  y = params.y0;
+  z.setZero();
+  q = params.q0;
+  eta.setZero();
+  u_o.setZero();
+  u_o_next.setZero();
+  inputs_at(params, x, *this);
+  u = u_next;
+  u_o = u_o_next;
+  const double tau2 = params.tau * params.tau;
+  ydd = (params.alpha_y * params.beta_y * (params.g - y) + u) / tau2;
+}
+
+StepStatus step(const DmpParams& p, DmpState& s) {
+  const double tau = p.tau;
+  const double x_next = s.x * s.phase_decay;
+  inputs_at(p, x_next, s);
+
+  // positions: exact first-order-hold step of the linear transformation system
+  for (int d = 0; d < p.n_dofs(); ++d) {
+    const double e = s.y(d) - p.g(d);
+    const double du = s.u_next(d) - s.u(d);
+    const double e_next = s.phi(0, 0) * e + s.phi(0, 1) * s.z(d) + s.gamma0(0) * s.u(d) +
+                          s.gamma1(0) * du;
+    const double z_next = s.phi(1, 0) * e + s.phi(1, 1) * s.z(d) + s.gamma0(1) * s.u(d) +
+                          s.gamma1(1) * du;
+    s.y(d) = p.g(d) + e_next;
+    s.z(d) = z_next;
+    s.ydd(d) = (p.alpha_y * (p.beta_y * (-e_next) - z_next) + s.u_next(d)) / (tau * tau);
+  }
+
+  // orientation: semi-implicit Euler on the exponential map, input interpolated linearly
+  if (p.has_orientation()) {
+    const int n_sub = std::max(1, static_cast<int>(std::ceil(s.dt / kMaxOrientationSubstep)));
+    const double h = s.dt / n_sub;
+    for (int j = 0; j < n_sub; ++j) {
+      const double a = static_cast<double>(j) / n_sub;
+      const Eigen::Vector3d u_o = (1.0 - a) * s.u_o + a * s.u_o_next;
+      const Eigen::Vector3d spring = p.alpha_y * (p.beta_y * quat::rotation_between(s.q, p.qg) -
+                                                  s.eta);
+      s.eta += (h / tau) * (spring + u_o);
+      s.q = quat::exp((h / (2.0 * tau)) * s.eta) * s.q;
+      s.q.normalize();
+    }
+  }
+
+  s.x = x_next;
+  s.t += s.dt;
+  s.u.swap(s.u_next);
+  s.u_o = s.u_o_next;
+  if (!s.y.allFinite() || !s.z.allFinite() || !s.q.coeffs().allFinite()) {
+    return StepStatus::kNonFinite;
+  }
+  return StepStatus::kOk;
+}
+
+Trajectory rollout(const DmpParams& params, double dt, double duration) {
+  params.validate();
+  if (duration < 0.0) duration = params.tau;
+  if (!(dt > 0.0) || !std::isfinite(dt)) throw Error("rollout: dt " + num(dt) + " [s] must be > 0");
+  if (!std::isfinite(duration)) throw Error("rollout: duration " + num(duration) + " [s]");
+  const long n_steps = std::lround(duration / dt);
+  if (n_steps < 1 || n_steps > 100'000'000) {
+    throw Error("rollout: duration " + num(duration) + " s at dt " + num(dt) +
+                " s gives " + std::to_string(n_steps) + " steps");
+  }
+
+  Trajectory out;
+  out.names = params.column_names();
+  out.t.resize(n_steps + 1);
+  out.values.resize(n_steps + 1, out.n_columns());
+  DmpState state(params, dt);
+  const int oc = params.orientation_column;
+  const auto record = [&](long k) {
+    out.t(k) = static_cast<double>(k) * dt;
+    for (int d = 0; d < params.n_dofs(); ++d) {
+      out.values(k, (oc >= 0 && d >= oc) ? d + 4 : d) = state.y(d);
+    }
+    if (oc >= 0) {
+      out.values.block<1, 4>(k, oc) << state.q.w(), state.q.x(), state.q.y(), state.q.z();
+    }
+  };
+  record(0);
+  for (long k = 1; k <= n_steps; ++k) {
+    if (step(params, state) != StepStatus::kOk) {
+      throw Error("rollout: non-finite state at t = " + num(state.t) + " s");
+    }
+    record(k);
+  }
+  return out;
+}
+
+}  // namespace furrow::dmp

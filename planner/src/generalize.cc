@@ -1,0 +1,231 @@
+#include "furrow/planner/generalize.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "furrow/planner/error.h"
+#include "furrow/planner/quaternion.h"
+
+namespace furrow::generalize {
+namespace {
+
+/// Demo goals closer than this on a DoF count as equal for Eq. (8) [DoF units].
+constexpr double kEqualGoalTol = 1e-9;
+/// Interpolation weights this far outside [0, 1] count as extrapolation [-].
+constexpr double kRangeTol = 1e-9;
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.6g", v);
+  return buf;
+}
+
+/// Checks every method shares: example count, formulation, sizes.
+void check_inputs(const Method& method, const std::vector<Example>& examples, const Query& query) {
+  const int required = method.examples_required();
+  const int given = static_cast<int>(examples.size());
+  if ((required > 0 && given != required) || given == 0) {
+    throw Error(method.id() + ": expected " +
+                (required > 0 ? std::to_string(required) : std::string("at least 1")) +
+                " demonstration(s), got " + std::to_string(given));
+  }
+  const dmp::DmpParams& first = examples.front().dmp;
+  for (int i = 0; i < given; ++i) {
+    const dmp::DmpParams& p = examples[i].dmp;
+    if (p.formulation != method.formulation()) {
+      throw Error(method.id() + ": demonstration " + std::to_string(i) + " is fitted with '" +
+                  dmp::to_string(p.formulation) + "', expected '" +
+                  dmp::to_string(method.formulation()) + "'");
+    }
+    if (p.dof_names != first.dof_names || p.basis.size() != first.basis.size() ||
+        p.has_orientation() != first.has_orientation()) {
+      throw Error(method.id() + ": demonstration " + std::to_string(i) +
+                  " has other DoFs or kernels than demonstration 0");
+    }
+    if (examples[i].target.size() != query.target.size()) {
+      throw Error(method.id() + ": target of demonstration " + std::to_string(i) + " has " +
+                  std::to_string(examples[i].target.size()) + " coordinates, the query has " +
+                  std::to_string(query.target.size()));
+    }
+  }
+  const int n = first.n_dofs();
+  if (query.y0.size() != n || query.g.size() != n) {
+    throw Error(method.id() + ": start/goal: expected " + std::to_string(n) + " values, got " +
+                std::to_string(query.y0.size()) + "/" + std::to_string(query.g.size()));
+  }
+  if (!query.y0.allFinite() || !query.g.allFinite() || !query.target.allFinite()) {
+    throw Error(method.id() + ": start, goal or target contains a non-finite value");
+  }
+}
+
+/// True when `target` lies outside the axis-aligned box of the example targets.
+bool outside_demonstrated_range(const std::vector<Example>& examples, const Eigen::VectorXd& t) {
+  for (Eigen::Index c = 0; c < t.size(); ++c) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const Example& e : examples) {
+      lo = std::min(lo, e.target(c));
+      hi = std::max(hi, e.target(c));
+    }
+    if (t(c) < lo - kRangeTol || t(c) > hi + kRangeTol) return true;
+  }
+  return false;
+}
+
+/// Single-example retargeting shared by conventional-1, conventional-db and pastor2009-1.
+Generalization retarget(const std::vector<Example>& examples, int chosen, const Query& query) {
+  Generalization out;
+  out.examples_used = {chosen};
+  out.dmp = examples[chosen].dmp;
+  dmp::DmpParams& p = out.dmp;
+  if (p.formulation == dmp::Formulation::kIjspeert) {
+    for (int d = 0; d < p.n_dofs(); ++d) {
+      const double demo = p.g(d) - p.y0(d), now = query.g(d) - query.y0(d);
+      if (demo * now < 0.0) {
+        out.warnings.push_back("DoF '" + p.dof_names[d] + "': g - y0 changes sign (demo " +
+                               num(demo) + ", now " + num(now) +
+                               "): the Ijspeert scaling mirrors the demonstrated shape");
+      }
+    }
+  }
+  p.y0 = query.y0;
+  p.g = query.g;
+  if (query.q0) p.q0 = *query.q0;
+  if (query.qg) p.qg = *query.qg;
+  out.extrapolated = outside_demonstrated_range(examples, query.target);
+  if (out.extrapolated) {
+    out.warnings.push_back("target outside the demonstrated range: extrapolating");
+  }
+  return out;
+}
+
+/// q0 * exp(lambda * log(q2 * conj(q0))): slerp that also extrapolates.
+Eigen::Quaterniond interpolate(const Eigen::Quaterniond& q0, const Eigen::Quaterniond& q2,
+                               double lambda) {
+  return quat::exp(0.5 * lambda * quat::rotation_between(q0, q2)) * q0;
+}
+
+class Conventional1 : public Method {
+ public:
+  std::string id() const override { return "conventional-1"; }
+  dmp::Formulation formulation() const override { return dmp::Formulation::kIjspeert; }
+  int examples_required() const override { return 1; }
+  Generalization generalize(const std::vector<Example>& examples,
+                            const Query& query) const override {
+    check_inputs(*this, examples, query);
+    return retarget(examples, 0, query);
+  }
+};
+
+/// Look-up rule (the exact rule of the paper's ref. [27] is unverified): the example whose
+/// target is nearest to the query target in Euclidean distance; ties go to the lowest index.
+class ConventionalDb : public Method {
+ public:
+  std::string id() const override { return "conventional-db"; }
+  dmp::Formulation formulation() const override { return dmp::Formulation::kIjspeert; }
+  int examples_required() const override { return 0; }
+  Generalization generalize(const std::vector<Example>& examples,
+                            const Query& query) const override {
+    check_inputs(*this, examples, query);
+    int best = 0;
+    for (int i = 1; i < static_cast<int>(examples.size()); ++i) {
+      if ((examples[i].target - query.target).squaredNorm() <
+          (examples[best].target - query.target).squaredNorm()) {
+        best = i;
+      }
+    }
+    return retarget(examples, best, query);
+  }
+};
+
+class Pastor2009 : public Method {
+ public:
+  std::string id() const override { return "pastor2009-1"; }
+  dmp::Formulation formulation() const override { return dmp::Formulation::kPastor2009; }
+  int examples_required() const override { return 1; }
+  Generalization generalize(const std::vector<Example>& examples,
+                            const Query& query) const override {
+    check_inputs(*this, examples, query);
+    return retarget(examples, 0, query);
+  }
+};
+
+class Proposed2 : public Method {
+ public:
+  std::string id() const override { return "proposed-2"; }
+  dmp::Formulation formulation() const override { return dmp::Formulation::kRelative; }
+  int examples_required() const override { return 2; }
+  Generalization generalize(const std::vector<Example>& examples,
+                            const Query& query) const override {
+    check_inputs(*this, examples, query);
+    const dmp::DmpParams& a = examples[0].dmp;
+    const dmp::DmpParams& b = examples[1].dmp;
+    const double lambda = projection_weight(examples[0].target, examples[1].target, query.target);
+    const bool same_targets = (examples[1].target - examples[0].target).norm() < kEqualGoalTol;
+
+    Generalization out;
+    out.examples_used = {0, 1};
+    out.dmp = a;
+    dmp::DmpParams& p = out.dmp;
+    bool outside = lambda < -kRangeTol || lambda > 1.0 + kRangeTol;
+    // Eq. (8), per DoF with its own goal coordinate
+    for (int d = 0; d < p.n_dofs(); ++d) {
+      const double span = b.g(d) - a.g(d);
+      double lambda_d = lambda;
+      if (std::abs(span) > kEqualGoalTol) {
+        lambda_d = (query.g(d) - a.g(d)) / span;
+        outside = outside || lambda_d < -kRangeTol || lambda_d > 1.0 + kRangeTol;
+      } else {
+        out.warnings.push_back(
+            "DoF '" + p.dof_names[d] + "': both demonstrations end at " + num(a.g(d)) +
+            (same_targets ? ", and their targets coincide: using the first demonstration's weights"
+                          : ": interpolating its weights with the target's projection weight " +
+                                num(lambda)));
+      }
+      p.weights.row(d) = a.weights.row(d) + lambda_d * (b.weights.row(d) - a.weights.row(d));
+    }
+    // tau and orientation: the projection weight
+    p.tau = a.tau + lambda * (b.tau - a.tau);
+    if (p.has_orientation()) {
+      p.orientation_weights = a.orientation_weights +
+                              lambda * (b.orientation_weights - a.orientation_weights);
+      p.q0 = query.q0 ? *query.q0 : interpolate(a.q0, b.q0, lambda);
+      p.qg = query.qg ? *query.qg : interpolate(a.qg, b.qg, lambda);
+    }
+    p.y0 = query.y0;
+    p.g = query.g;
+    if (!(p.tau > 0.0)) {
+      throw Error(id() + ": interpolated tau " + num(p.tau) + " s is not positive (lambda " +
+                  num(lambda) + ")");
+    }
+    out.extrapolated = outside;
+    if (outside) out.warnings.push_back("target outside the demonstrated range: extrapolating");
+    return out;
+  }
+};
+
+}  // namespace
+
+double projection_weight(const Eigen::VectorXd& t0, const Eigen::VectorXd& t2,
+                         const Eigen::VectorXd& target) {
+  const Eigen::VectorXd axis = t2 - t0;
+  const double length2 = axis.squaredNorm();
+  if (length2 <= 0.0) return 0.0;
+  return (target - t0).dot(axis) / length2;
+}
+
+std::vector<std::string> method_ids() {
+  return {"conventional-1", "conventional-db", "proposed-2", "pastor2009-1"};
+}
+
+std::unique_ptr<Method> make_method(const std::string& id) {
+  if (id == "conventional-1") return std::make_unique<Conventional1>();
+  if (id == "conventional-db") return std::make_unique<ConventionalDb>();
+  if (id == "proposed-2") return std::make_unique<Proposed2>();
+  if (id == "pastor2009-1") return std::make_unique<Pastor2009>();
+  std::string valid;
+  for (const std::string& m : method_ids()) valid += (valid.empty() ? "" : ", ") + m;
+  throw Error("method: expected one of " + valid + ", got '" + id + "'");
+}
+
+}  // namespace furrow::generalize

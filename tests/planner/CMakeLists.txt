@@ -1,0 +1,13 @@
+furrow_add_test(stats_test SOURCES stats_test.cc LIBS furrow_planner)
+furrow_add_test(dmp_test SOURCES dmp_test.cc LIBS furrow_planner)
+furrow_add_test(generalize_test SOURCES generalize_test.cc LIBS furrow_planner)
+
+# The rollout step must not allocate: build the DMP sources again with Eigen's runtime malloc
+# check and assertions on, so any heap allocation inside step() aborts the test.
+furrow_add_test(dmp_no_malloc_test SOURCES dmp_no_malloc_test.cc
+  ${PROJECT_SOURCE_DIR}/planner/src/dmp.cc ${PROJECT_SOURCE_DIR}/planner/src/basis.cc
+  ${PROJECT_SOURCE_DIR}/planner/src/quaternion.cc ${PROJECT_SOURCE_DIR}/planner/src/trajectory.cc
+  LIBS Eigen3::Eigen)
+target_include_directories(dmp_no_malloc_test PRIVATE ${PROJECT_SOURCE_DIR}/planner/include)
+target_compile_definitions(dmp_no_malloc_test PRIVATE EIGEN_RUNTIME_NO_MALLOC)
+target_compile_options(dmp_no_malloc_test PRIVATE -UNDEBUG)
