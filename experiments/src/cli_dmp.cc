@@ -96,7 +96,7 @@ void run_fit(const FitOptions& o) {
   }
   const double npe = reproduction_npe(demo, p);
   io::save_dmp(o.out, p);
-  std::printf("fitted a %s DMP to %s: %d position DoF(s)%s, %d kernels, tau %.4g s, dt %.4g s\n",
+  std::printf("fitted a DMP (%s) to %s: %d position DoF(s)%s, %d kernels, tau %.4g s, dt %.4g s\n",
               dmp::to_string(p.formulation), o.demo.c_str(), p.n_dofs(),
               p.has_orientation() ? " + orientation" : "", p.basis.size(), p.tau, p.dt);
   std::printf("reproduction NPE (Eq. 9) %.3g; wrote %s\n", npe, o.out.c_str());
