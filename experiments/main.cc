@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.set_help_all_flag("--help-all", "Print help for every command");
   furrow::cli::add_run_command(app);
   furrow::cli::add_dmp_commands(app);
+  furrow::cli::add_scene_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

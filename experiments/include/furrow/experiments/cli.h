@@ -11,6 +11,11 @@ namespace furrow::cli {
 /// `furrow dmp fit|rollout|generalize`: DMPs on the user's own CSV data.
 void add_dmp_commands(CLI::App& app);
 
+/// `furrow scene render`: a task scene at home, as a PNG.
+void add_scene_commands(CLI::App& app);
+/// A scene name (models/scenes/<name>.xml) or a path to an MJCF file; throws furrow::Error.
+std::string resolve_scene(const std::string& scene);
+
 /// `furrow run`: the main job.
 void add_run_command(CLI::App& app);
 

@@ -1,0 +1,8 @@
+# furrow_sim tests: engine handlers and loading, the Tiago model against its URDF, the task
+# scenes, and the OSMesa smoke render.
+furrow_add_test(sim_engine_test SOURCES engine_test.cc LIBS furrow_sim)
+furrow_add_test(sim_tiago_model_test SOURCES tiago_model_test.cc LIBS furrow_sim ${urdfdom_LIBRARIES})
+target_include_directories(sim_tiago_model_test SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
+furrow_add_test(sim_scenes_test SOURCES scenes_test.cc LIBS furrow_sim)
+furrow_add_test(sim_render_test SOURCES render_test.cc LIBS furrow_sim)
+furrow_add_test(sim_kinematics_agreement_test SOURCES kinematics_agreement_test.cc LIBS furrow_sim furrow_kinematics)
