@@ -65,7 +65,7 @@
       <site name="fruit_centre" pos="0 0 0" size="0.01" group="4"/>
     </body>
     <!-- crate on a stand (fixed): floor and four walls -->
-    <body name="crate" pos="0.3 -0.66 0">
+    <body name="crate" pos="0.3 -0.58 0">
       <geom name="crate_stand" class="metal" type="box" size="0.05 0.05 0.145" pos="0 0 0.145"/>
       <geom name="crate_floor" class="wood" type="box" size="0.15 0.11 0.005" pos="0 0 0.295"/>
       <geom name="crate_wall_px" class="wood" type="box" size="0.005 0.11 0.05" pos="0.145 0 0.35"/>

@@ -90,7 +90,7 @@
       <geom name="fruit_4" type="sphere" size="0.035" mass="0.1" rgba="0.85 0.12 0.08 1"/>
     </body>
     <!-- crate on a stand (fixed), as in harvesting.xml -->
-    <body name="crate" pos="0.3 -0.66 0">
+    <body name="crate" pos="0.3 -0.58 0">
       <geom name="crate_stand" class="metal" type="box" size="0.05 0.05 0.145" pos="0 0 0.145"/>
       <geom name="crate_floor" class="wood" type="box" size="0.15 0.11 0.005" pos="0 0 0.295"/>
       <geom name="crate_wall_px" class="wood" type="box" size="0.005 0.11 0.05" pos="0.145 0 0.35"/>

@@ -44,59 +44,59 @@
       <geom name="bed_box" class="wood" type="box" size="0.24 0.26 0.23" pos="0 0 0.23"/>
       <geom name="bed_soil" class="soil" type="box" size="0.235 0.255 0.02" pos="0 0 0.48"/>
       <site name="bed_grid_centre" pos="-0.01 -0.01 0.5" size="0.01" group="4"/>
-      <geom name="sprout_0_0" class="marker" type="capsule" size="0.004 0.012" pos="-0.16 -0.19 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_0_1" class="marker" type="capsule" size="0.004 0.012" pos="-0.16 -0.145 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_0_2" class="marker" type="capsule" size="0.004 0.012" pos="-0.16 -0.1 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_0_3" class="marker" type="capsule" size="0.004 0.012" pos="-0.16 -0.055 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_0_4" class="marker" type="capsule" size="0.004 0.012" pos="-0.16 -0.01 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_0_5" class="marker" type="capsule" size="0.004 0.012" pos="-0.16 0.035 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_0_6" class="marker" type="capsule" size="0.004 0.012" pos="-0.16 0.08 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_0_7" class="marker" type="capsule" size="0.004 0.012" pos="-0.16 0.125 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_0_8" class="marker" type="capsule" size="0.004 0.012" pos="-0.16 0.17 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_1_0" class="marker" type="capsule" size="0.004 0.012" pos="-0.085 -0.19 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_1_1" class="marker" type="capsule" size="0.004 0.012" pos="-0.085 -0.145 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_1_2" class="marker" type="capsule" size="0.004 0.012" pos="-0.085 -0.1 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_1_3" class="marker" type="capsule" size="0.004 0.012" pos="-0.085 -0.055 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_1_4" class="marker" type="capsule" size="0.004 0.012" pos="-0.085 -0.01 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_1_5" class="marker" type="capsule" size="0.004 0.012" pos="-0.085 0.035 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_1_6" class="marker" type="capsule" size="0.004 0.012" pos="-0.085 0.08 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_1_7" class="marker" type="capsule" size="0.004 0.012" pos="-0.085 0.125 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_1_8" class="marker" type="capsule" size="0.004 0.012" pos="-0.085 0.17 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_2_0" class="marker" type="capsule" size="0.004 0.012" pos="-0.01 -0.19 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_2_1" class="marker" type="capsule" size="0.004 0.012" pos="-0.01 -0.145 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_2_2" class="marker" type="capsule" size="0.004 0.012" pos="-0.01 -0.1 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_2_3" class="marker" type="capsule" size="0.004 0.012" pos="-0.01 -0.055 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_2_4" class="marker" type="capsule" size="0.004 0.012" pos="-0.01 -0.01 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_2_5" class="marker" type="capsule" size="0.004 0.012" pos="-0.01 0.035 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_2_6" class="marker" type="capsule" size="0.004 0.012" pos="-0.01 0.08 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_2_7" class="marker" type="capsule" size="0.004 0.012" pos="-0.01 0.125 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_2_8" class="marker" type="capsule" size="0.004 0.012" pos="-0.01 0.17 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_3_0" class="marker" type="capsule" size="0.004 0.012" pos="0.065 -0.19 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_3_1" class="marker" type="capsule" size="0.004 0.012" pos="0.065 -0.145 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_3_2" class="marker" type="capsule" size="0.004 0.012" pos="0.065 -0.1 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_3_3" class="marker" type="capsule" size="0.004 0.012" pos="0.065 -0.055 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_3_4" class="marker" type="capsule" size="0.004 0.012" pos="0.065 -0.01 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_3_5" class="marker" type="capsule" size="0.004 0.012" pos="0.065 0.035 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_3_6" class="marker" type="capsule" size="0.004 0.012" pos="0.065 0.08 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_3_7" class="marker" type="capsule" size="0.004 0.012" pos="0.065 0.125 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_3_8" class="marker" type="capsule" size="0.004 0.012" pos="0.065 0.17 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_4_0" class="marker" type="capsule" size="0.004 0.012" pos="0.14 -0.19 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_4_1" class="marker" type="capsule" size="0.004 0.012" pos="0.14 -0.145 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_4_2" class="marker" type="capsule" size="0.004 0.012" pos="0.14 -0.1 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_4_3" class="marker" type="capsule" size="0.004 0.012" pos="0.14 -0.055 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_4_4" class="marker" type="capsule" size="0.004 0.012" pos="0.14 -0.01 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_4_5" class="marker" type="capsule" size="0.004 0.012" pos="0.14 0.035 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_4_6" class="marker" type="capsule" size="0.004 0.012" pos="0.14 0.08 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_4_7" class="marker" type="capsule" size="0.004 0.012" pos="0.14 0.125 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_4_8" class="marker" type="capsule" size="0.004 0.012" pos="0.14 0.17 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_0_0" class="marker" type="capsule" size="0.004 0.012" pos="-0.120 -0.2100 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_0_1" class="marker" type="capsule" size="0.004 0.012" pos="-0.120 -0.1725 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_0_2" class="marker" type="capsule" size="0.004 0.012" pos="-0.120 -0.1350 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_0_3" class="marker" type="capsule" size="0.004 0.012" pos="-0.120 -0.0975 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_0_4" class="marker" type="capsule" size="0.004 0.012" pos="-0.120 -0.0600 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_0_5" class="marker" type="capsule" size="0.004 0.012" pos="-0.120 -0.0225 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_0_6" class="marker" type="capsule" size="0.004 0.012" pos="-0.120 0.0150 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_0_7" class="marker" type="capsule" size="0.004 0.012" pos="-0.120 0.0525 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_0_8" class="marker" type="capsule" size="0.004 0.012" pos="-0.120 0.0900 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_1_0" class="marker" type="capsule" size="0.004 0.012" pos="-0.060 -0.2100 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_1_1" class="marker" type="capsule" size="0.004 0.012" pos="-0.060 -0.1725 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_1_2" class="marker" type="capsule" size="0.004 0.012" pos="-0.060 -0.1350 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_1_3" class="marker" type="capsule" size="0.004 0.012" pos="-0.060 -0.0975 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_1_4" class="marker" type="capsule" size="0.004 0.012" pos="-0.060 -0.0600 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_1_5" class="marker" type="capsule" size="0.004 0.012" pos="-0.060 -0.0225 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_1_6" class="marker" type="capsule" size="0.004 0.012" pos="-0.060 0.0150 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_1_7" class="marker" type="capsule" size="0.004 0.012" pos="-0.060 0.0525 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_1_8" class="marker" type="capsule" size="0.004 0.012" pos="-0.060 0.0900 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_2_0" class="marker" type="capsule" size="0.004 0.012" pos="0.000 -0.2100 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_2_1" class="marker" type="capsule" size="0.004 0.012" pos="0.000 -0.1725 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_2_2" class="marker" type="capsule" size="0.004 0.012" pos="0.000 -0.1350 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_2_3" class="marker" type="capsule" size="0.004 0.012" pos="0.000 -0.0975 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_2_4" class="marker" type="capsule" size="0.004 0.012" pos="0.000 -0.0600 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_2_5" class="marker" type="capsule" size="0.004 0.012" pos="0.000 -0.0225 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_2_6" class="marker" type="capsule" size="0.004 0.012" pos="0.000 0.0150 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_2_7" class="marker" type="capsule" size="0.004 0.012" pos="0.000 0.0525 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_2_8" class="marker" type="capsule" size="0.004 0.012" pos="0.000 0.0900 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_3_0" class="marker" type="capsule" size="0.004 0.012" pos="0.060 -0.2100 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_3_1" class="marker" type="capsule" size="0.004 0.012" pos="0.060 -0.1725 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_3_2" class="marker" type="capsule" size="0.004 0.012" pos="0.060 -0.1350 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_3_3" class="marker" type="capsule" size="0.004 0.012" pos="0.060 -0.0975 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_3_4" class="marker" type="capsule" size="0.004 0.012" pos="0.060 -0.0600 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_3_5" class="marker" type="capsule" size="0.004 0.012" pos="0.060 -0.0225 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_3_6" class="marker" type="capsule" size="0.004 0.012" pos="0.060 0.0150 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_3_7" class="marker" type="capsule" size="0.004 0.012" pos="0.060 0.0525 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_3_8" class="marker" type="capsule" size="0.004 0.012" pos="0.060 0.0900 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_4_0" class="marker" type="capsule" size="0.004 0.012" pos="0.120 -0.2100 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_4_1" class="marker" type="capsule" size="0.004 0.012" pos="0.120 -0.1725 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_4_2" class="marker" type="capsule" size="0.004 0.012" pos="0.120 -0.1350 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_4_3" class="marker" type="capsule" size="0.004 0.012" pos="0.120 -0.0975 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_4_4" class="marker" type="capsule" size="0.004 0.012" pos="0.120 -0.0600 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_4_5" class="marker" type="capsule" size="0.004 0.012" pos="0.120 -0.0225 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_4_6" class="marker" type="capsule" size="0.004 0.012" pos="0.120 0.0150 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_4_7" class="marker" type="capsule" size="0.004 0.012" pos="0.120 0.0525 0.512" rgba="0.3 0.7 0.2 1"/>
+      <geom name="sprout_4_8" class="marker" type="capsule" size="0.004 0.012" pos="0.120 0.0900 0.512" rgba="0.3 0.7 0.2 1"/>
     </body>
     <!-- stand for the watering can -->
-    <body name="can_stand" pos="0.32 -0.63 0">
+    <body name="can_stand" pos="0.36 -0.62 0">
       <geom name="can_stand_post" class="metal" type="box" size="0.04 0.04 0.22" pos="0 0 0.22"/>
       <geom name="can_stand_top" class="metal" type="box" size="0.09 0.09 0.005" pos="0 0 0.445"/>
     </body>
     <!-- watering can (free): body frame at the bottom centre; spout along +x; top handle along x -->
-    <body name="watering_can" pos="0.32 -0.63 0.451">
+    <body name="watering_can" pos="0.36 -0.62 0.451">
       <freejoint name="watering_can_free"/>
       <geom name="can_body" type="cylinder" size="0.06 0.08" pos="0 0 0.08" mass="0.35" rgba="0.1 0.55 0.3 1"/>
       <geom name="can_spout" type="capsule" size="0.008" fromto="0.05 0 0.04 0.16 0 0.15" mass="0.03" rgba="0.1 0.55 0.3 1"/>
@@ -118,7 +118,7 @@
          every free object at its home pose (pos, quat w x y z) -->
     <key name="home"
          qpos="0.15 0.2 -1.34 -0.2 1.94 -1.57 1.37 0 0.02 0.02
-              0.32 -0.63 0.451 1 0 0 0"
+              0.36 -0.62 0.451 1 0 0 0"
          ctrl="0.15 0.2 -1.34 -0.2 1.94 -1.57 1.37 0 0.02 0.02"/>
   </keyframe>
 </mujoco>

@@ -44,31 +44,31 @@
       <geom name="bed_box" class="wood" type="box" size="0.24 0.26 0.23" pos="0 0 0.23"/>
       <geom name="bed_soil" class="soil" type="box" size="0.235 0.255 0.02" pos="0 0 0.48"/>
       <site name="bed_grid_centre" pos="-0.01 -0.01 0.5" size="0.01" group="4"/>
-      <geom name="hole_0" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.16 -0.16 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_1" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.16 -0.085 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_2" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.16 -0.01 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_3" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.16 0.065 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_4" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.16 0.14 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_5" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.085 -0.16 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_6" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.085 -0.085 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_7" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.085 -0.01 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_8" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.085 0.065 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_9" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.085 0.14 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_10" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.01 -0.16 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_11" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.01 -0.085 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_12" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.01 -0.01 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_13" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.01 0.065 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_14" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.01 0.14 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_15" class="marker" type="cylinder" size="0.018 0.0005" pos="0.065 -0.16 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_16" class="marker" type="cylinder" size="0.018 0.0005" pos="0.065 -0.085 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_17" class="marker" type="cylinder" size="0.018 0.0005" pos="0.065 -0.01 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_18" class="marker" type="cylinder" size="0.018 0.0005" pos="0.065 0.065 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_19" class="marker" type="cylinder" size="0.018 0.0005" pos="0.065 0.14 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_20" class="marker" type="cylinder" size="0.018 0.0005" pos="0.14 -0.16 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_21" class="marker" type="cylinder" size="0.018 0.0005" pos="0.14 -0.085 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_22" class="marker" type="cylinder" size="0.018 0.0005" pos="0.14 -0.01 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_23" class="marker" type="cylinder" size="0.018 0.0005" pos="0.14 0.065 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_24" class="marker" type="cylinder" size="0.018 0.0005" pos="0.14 0.14 0.5005" rgba="0.12 0.07 0.04 1"/>
+      <geom name="hole_0" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.120 -0.180 0.5005" rgba="0.12 0.07 0.04 1"/>
+      <geom name="hole_1" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.120 -0.120 0.5005" rgba="0.12 0.07 0.04 1"/>
+      <geom name="hole_2" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.120 -0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
+      <geom name="hole_3" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.120 0.000 0.5005" rgba="0.12 0.07 0.04 1"/>
+      <geom name="hole_4" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.120 0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
+      <geom name="hole_5" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.060 -0.180 0.5005" rgba="0.12 0.07 0.04 1"/>
+      <geom name="hole_6" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.060 -0.120 0.5005" rgba="0.12 0.07 0.04 1"/>
+      <geom name="hole_7" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.060 -0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
+      <geom name="hole_8" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.060 0.000 0.5005" rgba="0.12 0.07 0.04 1"/>
+      <geom name="hole_9" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.060 0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
+      <geom name="hole_10" class="marker" type="cylinder" size="0.018 0.0005" pos="0.000 -0.180 0.5005" rgba="0.12 0.07 0.04 1"/>
+      <geom name="hole_11" class="marker" type="cylinder" size="0.018 0.0005" pos="0.000 -0.120 0.5005" rgba="0.12 0.07 0.04 1"/>
+      <geom name="hole_12" class="marker" type="cylinder" size="0.018 0.0005" pos="0.000 -0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
+      <geom name="hole_13" class="marker" type="cylinder" size="0.018 0.0005" pos="0.000 0.000 0.5005" rgba="0.12 0.07 0.04 1"/>
+      <geom name="hole_14" class="marker" type="cylinder" size="0.018 0.0005" pos="0.000 0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
+      <geom name="hole_15" class="marker" type="cylinder" size="0.018 0.0005" pos="0.060 -0.180 0.5005" rgba="0.12 0.07 0.04 1"/>
+      <geom name="hole_16" class="marker" type="cylinder" size="0.018 0.0005" pos="0.060 -0.120 0.5005" rgba="0.12 0.07 0.04 1"/>
+      <geom name="hole_17" class="marker" type="cylinder" size="0.018 0.0005" pos="0.060 -0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
+      <geom name="hole_18" class="marker" type="cylinder" size="0.018 0.0005" pos="0.060 0.000 0.5005" rgba="0.12 0.07 0.04 1"/>
+      <geom name="hole_19" class="marker" type="cylinder" size="0.018 0.0005" pos="0.060 0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
+      <geom name="hole_20" class="marker" type="cylinder" size="0.018 0.0005" pos="0.120 -0.180 0.5005" rgba="0.12 0.07 0.04 1"/>
+      <geom name="hole_21" class="marker" type="cylinder" size="0.018 0.0005" pos="0.120 -0.120 0.5005" rgba="0.12 0.07 0.04 1"/>
+      <geom name="hole_22" class="marker" type="cylinder" size="0.018 0.0005" pos="0.120 -0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
+      <geom name="hole_23" class="marker" type="cylinder" size="0.018 0.0005" pos="0.120 0.000 0.5005" rgba="0.12 0.07 0.04 1"/>
+      <geom name="hole_24" class="marker" type="cylinder" size="0.018 0.0005" pos="0.120 0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
     </body>
     <!-- seed tray on a stand: plate with a low rim -->
     <body name="seed_tray" pos="0.18 -0.58 0">

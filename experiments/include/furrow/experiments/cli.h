@@ -16,6 +16,9 @@ void add_scene_commands(CLI::App& app);
 /// A scene name (models/scenes/<name>.xml) or a path to an MJCF file; throws furrow::Error.
 std::string resolve_scene(const std::string& scene);
 
+/// `furrow demos`: the simulated demonstrator's recordings of a task.
+void add_demos_command(CLI::App& app);
+
 /// `furrow run`: the main job.
 void add_run_command(CLI::App& app);
 

@@ -1,0 +1,69 @@
+// `furrow demos`: record the simulated demonstrator's 25 demonstrations of a task (or import a
+// user's joint recording), write them as CSV, optionally plot them with gnuplot.
+#include <cstdio>
+#include <filesystem>
+
+#include "furrow/experiments/cli.h"
+#include "furrow/experiments/csv.h"
+#include "furrow/experiments/demos.h"
+#include "furrow/experiments/plot.h"
+#include "furrow/experiments/task_yaml.h"
+#include "furrow/planner/error.h"
+
+namespace furrow::cli {
+namespace {
+
+struct DemosOptions {
+  std::string task, out, import;
+  std::uint64_t seed = io::kDefaultDemoSeed;
+  bool plot = false;
+};
+
+void run_demos(const DemosOptions& o) {
+  const kinematics::Chain chain = io::load_tiago_chain();
+  if (!o.import.empty()) {
+    const Trajectory joints = io::read_trajectory_csv(o.import);
+    const Trajectory tool = sim::tool_from_joints(chain, joints, o.import);
+    std::filesystem::create_directories(o.out);
+    const std::string out = o.out + "/" + std::filesystem::path(o.import).stem().string() + "_tool.csv";
+    io::write_trajectory_csv(out, tool);
+    std::printf("FK of %d samples of %s; wrote %s\n", joints.n_samples(), o.import.c_str(), out.c_str());
+    return;
+  }
+  if (o.task.empty()) throw Error("demos: give --task NAME (or --import joints.csv)");
+  const sim::TaskSpec task = io::load_task_by_name(o.task);
+  const std::vector<sim::Demonstration> demos = io::record_task_demos(task, chain, o.seed);
+  io::write_demos(o.out, task, demos);
+  double total = 0.0;
+  int fallbacks = 0;
+  for (const sim::Demonstration& d : demos) {
+    total += d.duration();
+    fallbacks += d.joint_space_fallbacks;
+  }
+  std::printf("recorded %zu demonstrations of %s (seed %llu, %.1f s of motion on average); wrote %s/index.csv\n",
+              demos.size(), task.name.c_str(), static_cast<unsigned long long>(o.seed),
+              total / static_cast<double>(demos.size()), o.out.c_str());
+  if (fallbacks > 0) {
+    std::printf("%d transfer(s) the arm could not follow by hand path were moved in joint space\n", fallbacks);
+  }
+  if (o.plot) {
+    const std::string png = o.out + "/" + task.name + "_paths.png";
+    io::plot_demos(png, task, demos);
+    std::printf("plotted the tool paths; wrote %s\n", png.c_str());
+  }
+}
+
+}  // namespace
+
+void add_demos_command(CLI::App& app) {
+  auto o = std::make_shared<DemosOptions>();
+  CLI::App* demos = app.add_subcommand("demos", "Record the simulated demonstrator's demonstrations of a task");
+  demos->add_option("--task", o->task, "digging | seeding | irrigation | harvesting, or a task YAML");
+  demos->add_option("--seed", o->seed, "Demonstrator seed")->capture_default_str();
+  demos->add_option("--out", o->out, "Output folder")->required();
+  demos->add_flag("--plot", o->plot, "Plot the tool paths (top and side views) with gnuplot");
+  demos->add_option("--import", o->import, "A joint CSV (t,<joint names>) to convert to a tool CSV by FK");
+  demos->callback([o] { run_demos(*o); });
+}
+
+}  // namespace furrow::cli

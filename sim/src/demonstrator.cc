@@ -1,0 +1,587 @@
+#include "furrow/sim/demonstrator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "furrow/kinematics/ik.h"
+#include "furrow/planner/error.h"
+#include "furrow/planner/quaternion.h"
+
+namespace furrow::sim {
+namespace {
+
+/// Tiago's arm_1 shoulder in base_footprint, horizontal part [m] (tiago.md Sec. 1).
+const Eigen::Vector2d kShoulderXY(0.09305, 0.014);
+/// Dense samples per spline interval when measuring a path's length.
+constexpr int kArcSamples = 64;
+/// IK success bounds for a recorded sample: a person's hand is not placed more precisely.
+constexpr double kIkPositionTol = 1e-4;     // [m]
+constexpr double kIkOrientationTol = 1e-3;  // [rad]
+/// Seeds tried, and the generator's seed, when unfolding the arm to a segment's first via point.
+constexpr int kUnfoldAttempts = 32;
+constexpr std::uint64_t kUnfoldSeed = 0x5eed;
+/// Between knots the wrist may deviate from the intended orientation by this much [rad].
+constexpr double kTransitOrientationTol = 0.5;
+/// Between knots the hand may be held off the intended path by a joint limit by this much, as a
+/// person pushing a robot arm against its stop would be; the recording is what the arm did [m].
+constexpr double kTransitPositionTol = 0.02;
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.4g", v);
+  return buf;
+}
+
+/// SplitMix64 (Steele et al. 2014) with Box-Muller normals: the same numbers everywhere.
+class Rng {
+ public:
+  explicit Rng(std::uint64_t seed) : state_(seed) {}
+  std::uint64_t next() {
+    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  /// Uniform in (0, 1).
+  double uniform() { return (static_cast<double>(next() >> 11) + 0.5) * 0x1.0p-53; }
+  double normal() {
+    const double u1 = uniform(), u2 = uniform();
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+  }
+  /// N(0, sd^2) clipped at 3 sd.
+  double clipped_normal(double sd) { return sd * std::clamp(normal(), -3.0, 3.0); }
+
+ private:
+  std::uint64_t state_;
+};
+
+/// Seed of one demonstration: the demonstrator seed, the task and the target, mixed.
+std::uint64_t demo_seed(std::uint64_t seed, const std::string& task, int target_id) {
+  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a of the task name
+  for (const char c : task) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
+  Rng mix(seed ^ (h * 0x9e3779b97f4a7c15ULL) ^ (static_cast<std::uint64_t>(target_id) << 32));
+  return mix.next();
+}
+
+double min_jerk(double tau) { return tau * tau * tau * (10.0 - 15.0 * tau + 6.0 * tau * tau); }
+
+/// Natural cubic spline through knots P_0..P_m (rows of `points`) at parameters u_0 < ... < u_m.
+class CubicSpline {
+ public:
+  CubicSpline(Eigen::MatrixXd points, std::vector<double> u)
+      : p_(std::move(points)), u_(std::move(u)), m_(Eigen::MatrixXd::Zero(p_.rows(), p_.cols())) {
+    const int n = static_cast<int>(u_.size()) - 1;
+    if (n < 2) return;  // a straight line: M = 0
+    // tridiagonal system for the second derivatives (Thomas algorithm), M_0 = M_n = 0
+    std::vector<double> diag(n + 1), upper(n + 1);
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(p_.rows(), p_.cols());
+    for (int i = 1; i < n; ++i) {
+      const double h0 = u_[i] - u_[i - 1], h1 = u_[i + 1] - u_[i];
+      diag[i] = 2.0 * (h0 + h1);
+      upper[i] = h1;
+      rhs.row(i) = 6.0 * ((p_.row(i + 1) - p_.row(i)) / h1 - (p_.row(i) - p_.row(i - 1)) / h0);
+      if (i > 1) {
+        const double w = h0 / diag[i - 1];
+        diag[i] -= w * upper[i - 1];
+        rhs.row(i) -= w * rhs.row(i - 1);
+      }
+    }
+    for (int i = n - 1; i >= 1; --i) {
+      m_.row(i) = (rhs.row(i) - upper[i] * m_.row(i + 1)) / diag[i];  // M_n = 0
+    }
+  }
+
+  Eigen::VectorXd eval(double u) const {
+    const int n = static_cast<int>(u_.size()) - 1;
+    int i = static_cast<int>(std::upper_bound(u_.begin(), u_.end(), u) - u_.begin()) - 1;
+    i = std::clamp(i, 0, n - 1);
+    const double h = u_[i + 1] - u_[i], t = u - u_[i];
+    const Eigen::RowVectorXd b =
+        (p_.row(i + 1) - p_.row(i)) / h - h * (2.0 * m_.row(i) + m_.row(i + 1)) / 6.0;
+    return (p_.row(i) + b * t + 0.5 * m_.row(i) * t * t +
+            (m_.row(i + 1) - m_.row(i)) / (6.0 * h) * t * t * t).transpose();
+  }
+  double u_end() const { return u_.back(); }
+
+ private:
+  Eigen::MatrixXd p_;
+  std::vector<double> u_;
+  Eigen::MatrixXd m_;
+};
+
+struct Knot {
+  Eigen::Vector3d p;
+  Eigen::Quaterniond q;
+  std::string event;
+  bool joint_space = false;  ///< reached by a joint-space move (see Demonstrator::Impl::record)
+  bool stop = false;         ///< the hand comes to rest here (ends a sub-movement)
+};
+
+/// One segment's hand path: a C2 spline over [p; r] (r the rotation vector from the start
+/// orientation) in its chord-length parameter u (translation plus kRotationLength per radian
+/// between knots), which approximates path length. The hand moves along u with a minimum-jerk
+/// profile; composing two smooth maps keeps the path's jerk bounded.
+class SegmentPath {
+ public:
+  explicit SegmentPath(const std::vector<Knot>& knots) : q_start_(knots.front().q) {
+    // drop knots that coincide with their predecessor
+    std::vector<Knot> k{knots.front()};
+    for (size_t i = 1; i < knots.size(); ++i) {
+      if (metric(k.back(), knots[i]) > 1e-9) {
+        k.push_back(knots[i]);
+      } else if (!knots[i].event.empty()) {
+        k.back().event = knots[i].event;
+      }
+    }
+    Eigen::MatrixXd points(k.size(), 6);
+    std::vector<double> u(k.size(), 0.0);
+    for (size_t i = 0; i < k.size(); ++i) {
+      points.row(i).head<3>() = k[i].p.transpose();
+      points.row(i).tail<3>() = quat::rotation_between(q_start_, k[i].q).transpose();
+      if (i > 0) u[i] = u[i - 1] + metric(k[i - 1], k[i]);
+    }
+    if (k.size() == 1) {  // no motion at all: a zero-length path
+      points.conservativeResize(2, 6);
+      points.row(1) = points.row(0);
+      u.push_back(1.0);
+    }
+    spline_ = std::make_unique<CubicSpline>(points, u);
+    // path length along the spline (for Fitts' D)
+    const int n = kArcSamples * static_cast<int>(u.size() - 1);
+    Eigen::VectorXd prev = spline_->eval(0.0);
+    for (int j = 1; j <= n && k.size() > 1; ++j) {
+      const Eigen::VectorXd x = spline_->eval(spline_->u_end() * j / n);
+      length_ += (x.head<3>() - prev.head<3>()).norm() + kRotationLength * (x.tail<3>() - prev.tail<3>()).norm();
+      prev = x;
+    }
+    for (size_t i = 0; i < k.size(); ++i) {
+      if (!k[i].event.empty()) events_.push_back({u[i] / spline_->u_end(), k[i].event});
+    }
+  }
+
+  /// Path length (translation plus kRotationLength per radian) [m].
+  double length() const { return length_; }
+  /// Pose at parameter fraction s in [0, 1].
+  Eigen::Isometry3d at(double s) const {
+    const Eigen::VectorXd x = spline_->eval(s * spline_->u_end());
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = x.head<3>();
+    pose.linear() = (quat::exp(0.5 * x.tail<3>()) * q_start_).normalized().toRotationMatrix();
+    return pose;
+  }
+  /// (parameter fraction, name) of each event knot.
+  const std::vector<std::pair<double, std::string>>& events() const { return events_; }
+
+ private:
+  static double metric(const Knot& a, const Knot& b) {
+    return (b.p - a.p).norm() + kRotationLength * quat::angle_between(a.q, b.q);
+  }
+
+  Eigen::Quaterniond q_start_;
+  std::unique_ptr<CubicSpline> spline_;
+  double length_ = 0.0;
+  std::vector<std::pair<double, std::string>> events_;
+};
+
+/// Inverse of the minimum-jerk profile on [0, 1] (bisection).
+double min_jerk_inverse(double s) {
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (min_jerk(mid) < s ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+Trajectory pose_trajectory(const Eigen::VectorXd& t, const std::vector<Eigen::Isometry3d>& poses) {
+  Trajectory out;
+  out.names = {"x", "y", "z", "qw", "qx", "qy", "qz"};
+  out.t = t;
+  out.values.resize(static_cast<Eigen::Index>(poses.size()), 7);
+  Eigen::Quaterniond prev = Eigen::Quaterniond::Identity();
+  for (size_t k = 0; k < poses.size(); ++k) {
+    Eigen::Quaterniond q(poses[k].linear());
+    if (k > 0 && q.dot(prev) < 0.0) q.coeffs() *= -1.0;  // continuous sign
+    prev = q;
+    out.values.row(static_cast<Eigen::Index>(k)) << poses[k].translation().transpose(), q.w(), q.x(),
+        q.y(), q.z();
+  }
+  return out;
+}
+
+}  // namespace
+
+Eigen::VectorXd chain_home() {
+  Eigen::VectorXd q(8);
+  q << 0.15, 0.20, -1.34, -0.20, 1.94, -1.57, 1.37, 0.0;
+  return q;
+}
+
+Eigen::Quaterniond tool_orientation(Approach approach, const Eigen::Vector3d& position,
+                                    double yaw_offset, double tilt) {
+  const double yaw = std::atan2(position.y() - kShoulderXY.y(), position.x() - kShoulderXY.x()) + yaw_offset;
+  Eigen::Matrix3d base;
+  if (approach == Approach::kDown) {
+    // approach axis (tool x) down, tool z radial
+    base << 0, 0, 1,  //
+        0, 1, 0,      //
+        -1, 0, 0;
+  } else {
+    base.setIdentity();  // approach axis radial and horizontal, tool z up
+  }
+  const Eigen::Matrix3d r = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * base *
+                            Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  return Eigen::Quaterniond(r).normalized();
+}
+
+struct Demonstrator::Impl {
+  Impl(const TaskSpec& t, const kinematics::Chain& c) : task(t), chain(c), ik(c, "gripper_grasping_frame", ik_options()) {
+    fk_data = chain.make_data();
+    grasp_frame = chain.frame_index("gripper_grasping_frame");
+    chain.forward(chain_home(), fk_data);
+    home_pose = chain.frame_pose(grasp_frame, fk_data);
+  }
+
+  /// The posture a person keeps the arm in while working at `target`: of the configurations
+  /// that hold the tool 0.1 m short of it along the approach, the one farthest from every joint
+  /// limit (relative to its range). The IK's null-space pull keeps the redundant DoF near it.
+  Eigen::VectorXd working_posture(const Eigen::Vector3d& target) {
+    Eigen::Isometry3d goal = Eigen::Isometry3d::Identity();
+    goal.linear() = tool_orientation(task.approach, target, task.demonstrator.yaw_offset, 0.0).toRotationMatrix();
+    goal.translation() = target - 0.1 * goal.linear().col(0);  // tool x = approach axis
+    Eigen::VectorXd best = chain_home(), candidate(chain.n_joints());
+    double widest = -1.0;
+    Rng spread(kUnfoldSeed);
+    for (int attempt = 0; attempt < kUnfoldAttempts; ++attempt) {
+      Eigen::VectorXd start(chain.n_joints());
+      for (int j = 0; j < chain.n_joints(); ++j) {
+        start(j) = chain.lower_limits()(j) + spread.uniform() * (chain.upper_limits()(j) - chain.lower_limits()(j));
+      }
+      if (!ik.solve(goal, start, candidate).success) continue;
+      double margin = 1.0;
+      for (int j = 1; j < chain.n_joints(); ++j) {  // the torso's stroke is free to use
+        const double range = chain.upper_limits()(j) - chain.lower_limits()(j);
+        margin = std::min({margin, (candidate(j) - chain.lower_limits()(j)) / range,
+                           (chain.upper_limits()(j) - candidate(j)) / range});
+      }
+      if (margin > widest) {
+        widest = margin;
+        best = candidate;
+      }
+    }
+    return best;
+  }
+
+  static kinematics::IkOptions ik_options() {
+    kinematics::IkOptions o;
+    o.position_tolerance = 1e-6;
+    o.orientation_tolerance = 1e-5;
+    o.max_restarts = 0;  // a person moves the arm continuously: never jump to another branch
+    return o;
+  }
+  /// Between knots: position first, the orientation weighted down.
+  static kinematics::IkOptions transit_options() {
+    kinematics::IkOptions o = ik_options();
+    o.orientation_weight = 0.005;  // [m/rad]: a 0.1 rad wrist deviation weighs like 0.5 mm
+    o.orientation_tolerance = kTransitOrientationTol;
+    return o;
+  }
+
+  /// Position and orientation of a pose spec (before jitter).
+  Knot resolve(const PoseSpec& p, const Eigen::Vector3d& target) const {
+    Knot k;
+    k.event = p.event;
+    k.joint_space = p.joint_space;
+    k.stop = p.stop;
+    if (p.frame == PoseSpec::Frame::kHome) {
+      k.p = home_pose.translation();
+      k.q = Eigen::Quaterniond(home_pose.linear());
+      return k;
+    }
+    k.p = p.frame == PoseSpec::Frame::kTarget ? Eigen::Vector3d(target + p.position) : p.position;
+    k.q = tool_orientation(p.has_approach ? p.approach : task.approach, p.frame == PoseSpec::Frame::kTarget ? target : k.p,
+                           task.demonstrator.yaw_offset, p.tilt);
+    return k;
+  }
+
+  Demonstration record(const Eigen::Vector3d& target, int target_id, std::uint64_t seed) {
+    const DemonstratorParams& dp = task.demonstrator;
+    Rng rng(demo_seed(seed, task.name, target_id));
+    const auto jitter = [&](Knot k) {
+      for (int a = 0; a < 3; ++a) k.p(a) += rng.clipped_normal(dp.via_jitter);
+      return k;
+    };
+
+    Demonstration d;
+    d.task = task.name;
+    d.target_id = target_id;
+    d.target = target;
+    poses.assign(1, home_pose);
+    qs.assign(1, chain_home());
+    ik.set_posture(working_posture(target));
+    for (size_t s = 0; s < task.segments.size(); ++s) {
+      const SegmentSpec& seg = task.segments[s];
+      const auto duration_samples = [&](double length) {
+        // Fitts-law duration with person-to-person variation, on the recording grid
+        const double base = dp.fitts_a + dp.fitts_b * std::log2(1.0 + length / dp.fitts_width);
+        const double duration = base * (1.0 + rng.clipped_normal(dp.duration_jitter));
+        return std::max(2, static_cast<int>(std::lround(duration * dp.rate_hz)));
+      };
+      // the segment's knots (jittered). The arm unfolds from and folds back to its rest posture
+      // in joint space, as a person moves a tucked arm: a segment that starts at home reaches its
+      // first knot in joint space, one that ends at home leaves its last via point in joint space,
+      // and a knot marked joint_space is reached in joint space (a change of grip).
+      std::vector<Knot> knots;
+      for (const PoseSpec& v : seg.via) knots.push_back(jitter(resolve(v, target)));
+      const bool homing = seg.end.frame == PoseSpec::Frame::kHome;
+      if (!homing) knots.push_back(jitter(resolve(seg.end, target)));
+      if (s == 0 && !knots.empty()) knots.front().joint_space = true;
+
+      std::vector<Knot> run;  // Cartesian knots not yet recorded
+      bool lift = seg.lift;
+      const auto flush = [&]() {
+        if (run.empty()) return;
+        const size_t n_samples = poses.size(), n_events = d.events.size();
+        try {
+          record_hand_path(run, lift, static_cast<int>(s), seg.name, target_id, d, duration_samples);
+        } catch (const Error&) {
+          // a plain transfer the arm cannot follow by hand path within its limits: the person
+          // moves it to the knot in joint space instead (counted in joint_space_fallbacks)
+          if (run.size() != 1) throw;
+          poses.resize(n_samples);
+          qs.resize(n_samples);
+          d.events.resize(n_events);
+          move_in_joint_space(nearest_configuration(run.front(), seg.name, target_id), duration_samples);
+          if (!run.front().event.empty()) {
+            d.events.push_back({static_cast<int>(poses.size()) - 1, static_cast<int>(s), run.front().event});
+          }
+          ++d.joint_space_fallbacks;
+        }
+        lift = false;
+        run.clear();
+      };
+      for (const Knot& k : knots) {
+        if (!k.joint_space) {
+          run.push_back(k);
+          if (k.stop) flush();  // the hand comes to rest here: the next knots are a new movement
+          continue;
+        }
+        flush();
+        move_in_joint_space(nearest_configuration(k, seg.name, target_id), duration_samples);
+        if (!k.event.empty()) d.events.push_back({static_cast<int>(poses.size()) - 1, static_cast<int>(s), k.event});
+      }
+      flush();
+      if (homing) move_in_joint_space(chain_home(), duration_samples);
+      d.segment_names.push_back(seg.name);
+      d.segment_end.push_back(static_cast<int>(poses.size()) - 1);
+    }
+
+    // encoder noise, then FK: the Cartesian demo, as the paper's pipeline computes it
+    const int n_samples = static_cast<int>(poses.size());
+    Eigen::VectorXd t(n_samples);
+    for (int k = 0; k < n_samples; ++k) t(k) = k / dp.rate_hz;
+    d.joints.names = chain.joint_names();
+    d.joints.t = t;
+    d.joints.values.resize(n_samples, chain.n_joints());
+    for (int k = 0; k < n_samples; ++k) {
+      for (int j = 0; j < chain.n_joints(); ++j) {
+        const double sd = chain.joints()[j].type == kinematics::JointType::kPrismatic ? dp.encoder_noise_torso
+                                                                                   : dp.encoder_noise_arm;
+        // an encoder at a mechanical stop cannot read past it
+        d.joints.values(k, j) = std::clamp(qs[k](j) + rng.normal() * sd, chain.lower_limits()(j), chain.upper_limits()(j));
+      }
+    }
+    d.hand = pose_trajectory(t, poses);
+    d.tool = tool_from_joints(chain, d.joints, task.name);
+    for (int k = 0; k < n_samples; ++k) {
+      const Eigen::Vector3d p = d.tool.values.row(k).head<3>().transpose();
+      const double out = task.workspace.violation(p);
+      if (out > 0.0) {
+        throw Error(task.source + ": the demonstration at target " + std::to_string(target_id) +
+                    " leaves the workspace box by " + num(out) + " m at t = " + num(t(k)) +
+                    " s (segment '" + segment_of(d, k) + "', tool at " + num(p.x()) + ", " + num(p.y()) +
+                    ", " + num(p.z()) + ")");
+      }
+    }
+    return d;
+  }
+
+  /// Appends the hand path from the last sample through `run` (with a lift arc before its
+  /// first knot when `lift`), recorded by warm-started IK. Between the knots the orientation is
+  /// only the person's intention: where the arm cannot hold it exactly, the hand keeps the
+  /// position and the wrist gives (kTransitOrientationTol); against a joint limit the hand
+  /// leaves the path (kTransitPositionTol). Knots themselves are reached exactly.
+  template <typename DurationSamples>
+  void record_hand_path(const std::vector<Knot>& run, bool lift, int segment, const std::string& name,
+                        int target_id, Demonstration& d, const DurationSamples& duration_samples) {
+    const DemonstratorParams& dp = task.demonstrator;
+    const Knot current{poses.back().translation(), Eigen::Quaterniond(poses.back().linear()), "", false, false};
+    std::vector<Knot> knots{current};
+    if (lift) {
+      const Knot& next = run.front();
+      const double horizontal = (next.p - current.p).head<2>().norm();
+      const double apex = std::max(std::max(current.p.z(), next.p.z()),
+                                   std::min(current.p.z(), next.p.z()) + dp.clearance +
+                                       dp.clearance_per_metre * horizontal);
+      for (double f : {0.25, 0.75}) {
+        Knot arc{current.p + f * (next.p - current.p), current.q.slerp(f, next.q), "", false, false};
+        arc.p.z() = apex;
+        knots.push_back(arc);
+      }
+    }
+    knots.insert(knots.end(), run.begin(), run.end());
+    const SegmentPath path(knots);
+    const int n = duration_samples(path.length());
+    const int base = static_cast<int>(poses.size()) - 1;
+    for (const auto& [fraction, event] : path.events()) {
+      d.events.push_back({base + static_cast<int>(std::lround(min_jerk_inverse(fraction) * n)), segment, event});
+    }
+    for (int k = 1; k <= n; ++k) {
+      const Eigen::Isometry3d pose = path.at(min_jerk(static_cast<double>(k) / n));
+      Eigen::VectorXd q = qs.back();
+      kinematics::IkStatus st = ik.solve(pose, q, q);
+      if (!st.success && k < n) {
+        ik.set_options(transit_options());
+        st = ik.solve(pose, qs.back(), q);
+        ik.set_options(ik_options());
+      }
+      if (st.position_residual > (k == n ? kIkPositionTol : kTransitPositionTol) ||
+          st.orientation_residual > (k == n ? kIkOrientationTol : kTransitOrientationTol)) {
+        throw Error(task.source + ": the demonstrator cannot reach target " + std::to_string(target_id) +
+                    " at t = " + num((base + k) / dp.rate_hz) + " s (segment '" + name + "'): IK residual " +
+                    num(st.position_residual) + " m, " + num(st.orientation_residual) + " rad" +
+                    joints_at_limits(q));
+      }
+      qs.push_back(q);
+      poses.push_back(pose);
+    }
+  }
+
+  /// Of the configurations that hold `k`, the one nearest to the current posture, as a person
+  /// moving the arm there would take (seeds: the current posture, then a fixed, seeded spread).
+  Eigen::VectorXd nearest_configuration(const Knot& k, const std::string& segment, int target_id) {
+    Eigen::Isometry3d goal = Eigen::Isometry3d::Identity();
+    goal.translation() = k.p;
+    goal.linear() = k.q.toRotationMatrix();
+    Eigen::VectorXd best(chain.n_joints()), candidate(chain.n_joints());
+    double nearest = std::numeric_limits<double>::infinity();
+    Rng spread(kUnfoldSeed);
+    for (int attempt = 0; attempt < kUnfoldAttempts; ++attempt) {
+      Eigen::VectorXd start = qs.back();
+      if (attempt > 0) {
+        for (int j = 0; j < chain.n_joints(); ++j) {
+          start(j) = chain.lower_limits()(j) + spread.uniform() * (chain.upper_limits()(j) - chain.lower_limits()(j));
+        }
+      }
+      if (!ik.solve(goal, start, candidate).success) continue;
+      const double distance = (candidate - qs.back()).norm();
+      if (distance < nearest) {
+        nearest = distance;
+        best = candidate;
+      }
+    }
+    if (!std::isfinite(nearest)) {
+      throw Error(task.source + ": the demonstrator cannot reach a knot of segment '" + segment +
+                  "' at (" + num(k.p.x()) + ", " + num(k.p.y()) + ", " + num(k.p.z()) + ") for target " +
+                  std::to_string(target_id));
+    }
+    return best;
+  }
+
+  /// Appends a minimum-jerk joint-space motion from the last sample to q1.
+  template <typename DurationSamples>
+  void move_in_joint_space(const Eigen::VectorXd& q1, const DurationSamples& duration_samples) {
+    const Eigen::VectorXd q0 = qs.back();
+    chain.forward(q1, fk_data);
+    const Eigen::Isometry3d to = chain.frame_pose(grasp_frame, fk_data);
+    const Eigen::Isometry3d& from = poses.back();
+    const double length = (to.translation() - from.translation()).norm() +
+                          kRotationLength * quat::angle_between(Eigen::Quaterniond(from.linear()),
+                                                                Eigen::Quaterniond(to.linear()));
+    const int n = duration_samples(length);
+    for (int k = 1; k <= n; ++k) {
+      qs.push_back(q0 + (q1 - q0) * min_jerk(static_cast<double>(k) / n));
+      chain.forward(qs.back(), fk_data);
+      poses.push_back(chain.frame_pose(grasp_frame, fk_data));
+    }
+  }
+
+  /// ", joints at their limits: a, b" or "".
+  std::string joints_at_limits(const Eigen::VectorXd& q) const {
+    std::string names;
+    for (int j = 0; j < chain.n_joints(); ++j) {
+      if (q(j) <= chain.lower_limits()(j) + 1e-6 || q(j) >= chain.upper_limits()(j) - 1e-6) {
+        names += (names.empty() ? "" : ", ") + chain.joints()[j].name;
+      }
+    }
+    return names.empty() ? "" : "; at their limits: " + names;
+  }
+
+  static std::string segment_of(const Demonstration& d, int sample) {
+    for (size_t s = 0; s < d.segment_end.size(); ++s) {
+      if (sample <= d.segment_end[s]) return d.segment_names[s];
+    }
+    return d.segment_names.empty() ? "?" : d.segment_names.back();
+  }
+
+  const TaskSpec task;
+  const kinematics::Chain chain;
+  kinematics::IkSolver ik;
+  kinematics::ChainData fk_data;
+  int grasp_frame = 0;
+  Eigen::Isometry3d home_pose;
+  // the recording under way
+  std::vector<Eigen::Isometry3d> poses;  ///< intended hand pose per sample
+  std::vector<Eigen::VectorXd> qs;       ///< joint configuration per sample
+};
+
+Demonstrator::Demonstrator(const TaskSpec& task, const kinematics::Chain& chain)
+    : impl_(std::make_unique<Impl>(task, chain)) {}
+
+Demonstrator::~Demonstrator() = default;
+
+Demonstration Demonstrator::record(int target_id, std::uint64_t seed) {
+  const TaskSpec& task = impl_->task;
+  if (target_id < 0 || target_id >= task.n_targets()) {
+    throw Error(task.source + ": target id " + std::to_string(target_id) + " outside 0.." +
+                std::to_string(task.n_targets() - 1));
+  }
+  return impl_->record(task.target(target_id), target_id, seed);
+}
+
+Demonstration Demonstrator::record_at(const Eigen::Vector3d& target, int target_id, std::uint64_t seed) {
+  if (!target.allFinite()) throw Error(impl_->task.source + ": target is not finite");
+  return impl_->record(target, target_id, seed);
+}
+
+Trajectory tool_from_joints(const kinematics::Chain& chain, const Trajectory& joints,
+                            const std::string& source) {
+  std::vector<int> column(chain.n_joints());
+  for (int j = 0; j < chain.n_joints(); ++j) {
+    const std::string& name = chain.joints()[j].name;
+    const auto it = std::find(joints.names.begin(), joints.names.end(), name);
+    if (it == joints.names.end()) throw Error(source + ": missing joint column '" + name + "'");
+    column[j] = static_cast<int>(it - joints.names.begin());
+  }
+  const int grasp = chain.frame_index("gripper_grasping_frame");
+  kinematics::ChainData data = chain.make_data();
+  Eigen::VectorXd q(chain.n_joints());
+  std::vector<Eigen::Isometry3d> poses(joints.n_samples());
+  for (int k = 0; k < joints.n_samples(); ++k) {
+    for (int j = 0; j < chain.n_joints(); ++j) {
+      q(j) = joints.values(k, column[j]);
+      if (!(q(j) >= chain.lower_limits()(j) && q(j) <= chain.upper_limits()(j))) {
+        throw Error(source + ": sample " + std::to_string(k) + " (t = " + num(joints.t(k)) + " s): joint '" +
+                    chain.joints()[j].name + "' = " + num(q(j)) + " outside its limits [" +
+                    num(chain.lower_limits()(j)) + ", " + num(chain.upper_limits()(j)) + "]");
+      }
+    }
+    chain.forward(q, data);
+    poses[k] = chain.frame_pose(grasp, data);
+  }
+  return pose_trajectory(joints.t, poses);
+}
+
+}  // namespace furrow::sim
