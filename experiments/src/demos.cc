@@ -53,7 +53,7 @@ void write_demos(const std::string& dir, const sim::TaskSpec& task,
   if (ec) throw Error(dir + ": cannot create the folder (" + ec.message() + ")");
   std::string index =
       "target_id,target_x,target_y,target_z,joints_file,tool_file,duration_s,segment_ends,"
-      "segment_names,events\n";
+      "segment_names,events,key_sample\n";
   for (const sim::Demonstration& d : demos) {
     const std::string stem = file_stem(task, d.target_id);
     write_trajectory_csv(dir + "/" + stem + "_joints.csv", d.joints);
@@ -64,7 +64,7 @@ void write_demos(const std::string& dir, const sim::TaskSpec& task,
     index += std::to_string(d.target_id) + "," + format_double(d.target.x()) + "," +
              format_double(d.target.y()) + "," + format_double(d.target.z()) + "," + stem +
              "_joints.csv," + stem + "_tool.csv," + format_double(d.duration()) + "," + join(ends) +
-             "," + join(d.segment_names) + "," + join(events) + "\n";
+             "," + join(d.segment_names) + "," + join(events) + "," + std::to_string(d.key_sample) + "\n";
   }
   write_file_atomically(dir + "/index.csv", index);
 }
@@ -95,6 +95,7 @@ std::vector<sim::Demonstration> read_demos(const std::string& dir, const sim::Ta
       throw Error(path + ": line " + std::to_string(line_no) + ": expected numbers in '" + line + "'");
     }
     d.segment_names = split(cells[8], ';');
+    if (cells.size() > 10) d.key_sample = std::atoi(cells[10].c_str());
     if (cells.size() > 9) {
       for (const std::string& e : split(cells[9], ';')) {
         const size_t at = e.find('@');

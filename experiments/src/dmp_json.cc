@@ -88,6 +88,7 @@ json dmp_to_json(const dmp::DmpParams& p) {
     out["orientation"] = {{"column", p.orientation_column},
                           {"q0", quat_to_json(p.q0)},
                           {"qg", quat_to_json(p.qg)},
+                          {"e0", vector_to_json(p.orientation_e0)},
                           {"weights", w}};
   }
   return out;
@@ -143,6 +144,7 @@ dmp::DmpParams dmp_from_json(const json& j, const std::string& source) {
     const Eigen::VectorXd qg = r.vector(r.at(o, "qg", "orientation"), "orientation.qg", 4);
     p.q0 = Eigen::Quaterniond(q0(0), q0(1), q0(2), q0(3));
     p.qg = Eigen::Quaterniond(qg(0), qg(1), qg(2), qg(3));
+    p.orientation_e0 = r.vector(r.at(o, "e0", "orientation"), "orientation.e0", 3);
     const json& w = r.at(o, "weights", "orientation");
     if (!w.is_array() || w.size() != 3) r.fail("orientation.weights", "expected 3 rows");
     p.orientation_weights.resize(3, n_basis);

@@ -17,7 +17,7 @@ sim::Approach parse_approach(const YamlReader& r, const YAML::Node& n, const std
 
 sim::PoseSpec read_pose(const YamlReader& r, const YAML::Node& n, const std::string& key,
                         const sim::TaskSpec& task) {
-  r.check_keys(n, key, {"home", "pose", "target", "tilt", "event", "approach", "joint_space", "stop"});
+  r.check_keys(n, key, {"home", "pose", "target", "tilt", "event", "approach", "joint_space", "stop", "key"});
   sim::PoseSpec p;
   const int kinds = (n["home"] ? 1 : 0) + (n["pose"] ? 1 : 0) + (n["target"] ? 1 : 0);
   if (kinds != 1) r.fail(n, key, "expected exactly one of 'home: true', 'pose: NAME', 'target: [dx, dy, dz]'");
@@ -37,6 +37,7 @@ sim::PoseSpec read_pose(const YamlReader& r, const YAML::Node& n, const std::str
   if (n["tilt"]) p.tilt = r.number(n["tilt"], key + ".tilt");
   if (n["joint_space"]) p.joint_space = r.boolean(n["joint_space"], key + ".joint_space");
   if (n["stop"]) p.stop = r.boolean(n["stop"], key + ".stop");
+  if (n["key"]) p.key = r.boolean(n["key"], key + ".key");
   if (n["approach"]) {
     p.has_approach = true;
     p.approach = parse_approach(r, n["approach"], key + ".approach");
@@ -186,6 +187,12 @@ sim::TaskSpec load_task(const std::string& path) {
     }
     t.segments.push_back(std::move(seg));
   }
+  int keys = 0;
+  for (const sim::SegmentSpec& seg : t.segments) {
+    for (const sim::PoseSpec& v : seg.via) keys += v.key;
+    keys += seg.end.key;
+  }
+  if (keys != 1) r.fail(segments, "segments", "expected exactly one pose marked 'key: true', got " + std::to_string(keys));
   read_demonstrator(r, r.child(root, "", "demonstrator"), t.demonstrator);
   return t;
 }

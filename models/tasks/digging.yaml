@@ -42,7 +42,7 @@ segments:
     lift: true
     via:
       - {target: [0.0, 0.0, 0.30], stop: true}   # over the target, the tip 6 cm above the soil
-      - {target: [0.0, 0.0, 0.20], stop: true}   # the tip 4 cm deep (a trowel scoop's depth)
+      - {target: [0.0, 0.0, 0.20], stop: true, key: true}   # the tip 4 cm deep (a trowel scoop)
       - {target: [0.0, 0.06, 0.20], stop: true}  # drag the scoop 6 cm toward the robot's centre line
     to: {target: [0.0, 0.06, 0.33]}   # and lift it out
   - name: soil_placing                # straight over from the lifted scoop: no further arc

@@ -33,7 +33,7 @@ segments:
     via:
       - {pose: ready, approach: down}          # the arm unfolds to the ready pose (joint space)
       - {target: [-0.08, 0.0, 0.0], joint_space: true}   # turns the hand to face the fruit (rests)
-    to: {target: [-0.05, 0.0, 0.0], event: grasp}   # the fruit between the pads
+    to: {target: [-0.05, 0.0, 0.0], event: grasp, key: true}   # the fruit between the pads
   - name: detaching
     to: {target: [-0.06, 0.0, -0.07], event: detach}   # pull it back and down off its stem (how
                                                        # far back: bounded by the elbow limit up high)

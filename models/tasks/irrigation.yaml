@@ -41,7 +41,7 @@ segments:
     lift: true
     via:
       - {target: [0.0, 0.0, 0.35], stop: true}  # the can over the seeds, its bottom 8 cm up
-      - {target: [0.0, 0.0, 0.35], tilt: -0.3, stop: true}  # tilt it (about 17 degrees) to pour
+      - {target: [0.0, 0.0, 0.35], tilt: -0.3, stop: true, key: true}  # tilt it (17 degrees): pour
     to: {target: [0.0, 0.0, 0.38]}              # level again, and lift
   - name: can_placing
     lift: true

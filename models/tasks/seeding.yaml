@@ -38,7 +38,7 @@ segments:
   - name: seed_placing
     via:
       - {target: [0.0, 0.0, 0.20], stop: true}       # above the hole: a pause to aim
-      - {target: [0.0, 0.0, 0.15], event: release}   # fingertips 5 cm above the hole: let go
+      - {target: [0.0, 0.0, 0.15], event: release, key: true}   # fingertips 5 cm above the hole: let go
     to: {target: [-0.10, -0.10, 0.22]}               # withdraw back toward the tray and up
   - name: homing                 # up over the ready pose, then the arm folds back (joint space)
     via: [{pose: ready}]

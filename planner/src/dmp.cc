@@ -222,13 +222,19 @@ DmpParams fit(const Trajectory& demo, const DmpConfig& config) {
       const int a = std::max(k - 1, 0), b = std::min(k + 1, n_samples - 1);
       omega.row(k) = quat::rotation_between(q[a], q[b]).transpose() / ((b - a) * dt);
     }
+    // orientation error, unwrapped from the goal (where it is 0) backwards
+    std::vector<Eigen::Vector3d> e_o(n_samples);
+    e_o[n_samples - 1] = quat::rotation_between(q[n_samples - 1], p.qg);
+    for (int k = n_samples - 2; k >= 0; --k) {
+      e_o[k] = quat::nearest_branch(quat::rotation_between(q[k], p.qg), e_o[k + 1]);
+    }
+    p.orientation_e0 = e_o.front();
     Eigen::MatrixXd f_o(n_samples, 3);
     for (int k = 0; k < n_samples; ++k) {
       const int a = std::max(k - 1, 0), b = std::min(k + 1, n_samples - 1);
       const Eigen::Vector3d omega_d = (omega.row(b) - omega.row(a)).transpose() / ((b - a) * dt);
       const Eigen::Vector3d spring =
-          p.alpha_y * (p.beta_y * quat::rotation_between(q[k], p.qg) -
-                       tau * omega.row(k).transpose());
+          p.alpha_y * (p.beta_y * e_o[k] - tau * omega.row(k).transpose());
       f_o.row(k) = (tau * tau * omega_d - spring).transpose();
     }
     p.orientation_weights = lwr(psi, x, f_o);
@@ -269,6 +275,7 @@ void DmpState::reset(const DmpParams& params) {
   z.setZero();
   q = params.q0;
   eta.setZero();
+  e_o = quat::nearest_branch(quat::rotation_between(params.q0, params.qg), params.orientation_e0);
   u_o.setZero();
   u_o_next.setZero();
   inputs_at(params, x, *this);
@@ -303,8 +310,8 @@ StepStatus step(const DmpParams& p, DmpState& s) {
     for (int j = 0; j < n_sub; ++j) {
       const double a = static_cast<double>(j) / n_sub;
       const Eigen::Vector3d u_o = (1.0 - a) * s.u_o + a * s.u_o_next;
-      const Eigen::Vector3d spring = p.alpha_y * (p.beta_y * quat::rotation_between(s.q, p.qg) -
-                                                  s.eta);
+      s.e_o = quat::nearest_branch(quat::rotation_between(s.q, p.qg), s.e_o);
+      const Eigen::Vector3d spring = p.alpha_y * (p.beta_y * s.e_o - s.eta);
       s.eta += (h / tau) * (spring + u_o);
       s.q = quat::exp((h / (2.0 * tau)) * s.eta) * s.q;
       s.q.normalize();

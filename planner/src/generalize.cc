@@ -1,5 +1,6 @@
 #include "furrow/planner/generalize.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -172,12 +173,13 @@ class Proposed2 : public Method {
     for (int d = 0; d < p.n_dofs(); ++d) {
       const double span = b.g(d) - a.g(d);
       double lambda_d = lambda;
-      if (std::abs(span) > kEqualGoalTol) {
+      if (std::abs(span) > kSameGoalTol) {
         lambda_d = (query.g(d) - a.g(d)) / span;
         outside = outside || lambda_d < -kRangeTol || lambda_d > 1.0 + kRangeTol;
       } else {
         out.warnings.push_back(
             "DoF '" + p.dof_names[d] + "': both demonstrations end at " + num(a.g(d)) +
+            (std::abs(span) > 0.0 ? " (within " + num(std::abs(span)) + ")" : std::string()) +
             (same_targets ? ", and their targets coincide: using the first demonstration's weights"
                           : ": interpolating its weights with the target's projection weight " +
                                 num(lambda)));
@@ -189,6 +191,7 @@ class Proposed2 : public Method {
     if (p.has_orientation()) {
       p.orientation_weights = a.orientation_weights +
                               lambda * (b.orientation_weights - a.orientation_weights);
+      p.orientation_e0 = a.orientation_e0 + lambda * (b.orientation_e0 - a.orientation_e0);
       p.q0 = query.q0 ? *query.q0 : interpolate(a.q0, b.q0, lambda);
       p.qg = query.qg ? *query.qg : interpolate(a.qg, b.qg, lambda);
     }
@@ -204,6 +207,114 @@ class Proposed2 : public Method {
   }
 };
 
+/// interp-n: piecewise multilinear interpolation of relative weights (and tau and orientation)
+/// over the examples' target grid, the paper's proposed extension of Eq. (8) to more demos and to
+/// a nonlinear dependence on the target (Sec. IV.C.1). The examples' targets must form a full
+/// tensor grid over the coordinates that vary (1 to 3 of them); the query's cell is the grid
+/// interval containing it on each axis (the outermost interval beyond the grid: extrapolation,
+/// flagged). With 2 examples on a line this is proposed-2's projection weight.
+class InterpN : public Method {
+ public:
+  std::string id() const override { return "interp-n"; }
+  dmp::Formulation formulation() const override { return dmp::Formulation::kRelative; }
+  int examples_required() const override { return 0; }
+  Generalization generalize(const std::vector<Example>& examples,
+                            const Query& query) const override {
+    check_inputs(*this, examples, query);
+    const Eigen::Index dims = query.target.size();
+    // grid axes: coordinates whose example values differ
+    std::vector<Eigen::Index> axes;
+    std::vector<std::vector<double>> values;
+    for (Eigen::Index c = 0; c < dims; ++c) {
+      std::vector<double> v;
+      for (const Example& e : examples) v.push_back(e.target(c));
+      std::sort(v.begin(), v.end());
+      std::vector<double> unique;
+      for (double x : v) {
+        if (unique.empty() || x - unique.back() > kGridTol) unique.push_back(x);
+      }
+      if (unique.size() > 1) {
+        axes.push_back(c);
+        values.push_back(unique);
+      }
+    }
+    size_t cells = 1;
+    for (const auto& v : values) cells *= v.size();
+    if (cells != examples.size()) {
+      throw Error(id() + ": the " + std::to_string(examples.size()) +
+                  " demonstrations' targets do not form a full grid (" + std::to_string(cells) +
+                  " grid points)");
+    }
+    // the cell and the weight along each axis
+    Generalization out;
+    std::vector<size_t> lower(axes.size());
+    std::vector<double> frac(axes.size());
+    for (size_t a = 0; a < axes.size(); ++a) {
+      const std::vector<double>& v = values[a];
+      const double x = query.target(axes[a]);
+      size_t i = 0;
+      while (i + 2 < v.size() && x > v[i + 1]) ++i;
+      lower[a] = i;
+      frac[a] = (x - v[i]) / (v[i + 1] - v[i]);
+      if (frac[a] < -kRangeTol || frac[a] > 1.0 + kRangeTol) out.extrapolated = true;
+    }
+    // corners of the cell and their multilinear weights
+    std::vector<std::pair<int, double>> corners;
+    for (size_t mask = 0; mask < (size_t{1} << axes.size()); ++mask) {
+      double w = 1.0;
+      Eigen::VectorXd corner = examples.front().target;
+      for (size_t a = 0; a < axes.size(); ++a) {
+        const bool upper = (mask >> a) & 1u;
+        corner(axes[a]) = values[a][lower[a] + (upper ? 1 : 0)];
+        w *= upper ? frac[a] : 1.0 - frac[a];
+      }
+      int found = -1;
+      for (size_t e = 0; e < examples.size(); ++e) {
+        bool same = true;
+        for (size_t a = 0; a < axes.size(); ++a) {
+          same = same && std::abs(examples[e].target(axes[a]) - corner(axes[a])) <= kGridTol;
+        }
+        if (same) found = static_cast<int>(e);
+      }
+      corners.push_back({found, w});
+      out.examples_used.push_back(found);
+    }
+    const dmp::DmpParams& first = examples[corners.front().first].dmp;
+    out.dmp = first;
+    dmp::DmpParams& p = out.dmp;
+    p.weights.setZero();
+    p.tau = 0.0;
+    Eigen::Vector3d r0 = Eigen::Vector3d::Zero(), rg = Eigen::Vector3d::Zero();
+    if (p.has_orientation()) {
+      p.orientation_weights.setZero();
+      p.orientation_e0.setZero();
+    }
+    for (const auto& [e, w] : corners) {
+      const dmp::DmpParams& c = examples[e].dmp;
+      p.weights += w * c.weights;
+      p.tau += w * c.tau;
+      if (p.has_orientation()) {
+        p.orientation_weights += w * c.orientation_weights;
+        p.orientation_e0 += w * c.orientation_e0;
+        r0 += w * quat::rotation_between(first.q0, c.q0);
+        rg += w * quat::rotation_between(first.qg, c.qg);
+      }
+    }
+    if (p.has_orientation()) {
+      p.q0 = query.q0 ? *query.q0 : quat::exp(0.5 * r0) * first.q0;
+      p.qg = query.qg ? *query.qg : quat::exp(0.5 * rg) * first.qg;
+    }
+    p.y0 = query.y0;
+    p.g = query.g;
+    if (!(p.tau > 0.0)) throw Error(id() + ": interpolated tau " + num(p.tau) + " s is not positive");
+    if (out.extrapolated) out.warnings.push_back("target outside the demonstrated grid: extrapolating");
+    return out;
+  }
+
+ private:
+  static constexpr double kGridTol = 1e-6;  // targets closer than this share a grid line [m]
+};
+
 }  // namespace
 
 double projection_weight(const Eigen::VectorXd& t0, const Eigen::VectorXd& t2,
@@ -215,7 +326,7 @@ double projection_weight(const Eigen::VectorXd& t0, const Eigen::VectorXd& t2,
 }
 
 std::vector<std::string> method_ids() {
-  return {"conventional-1", "conventional-db", "proposed-2", "pastor2009-1"};
+  return {"conventional-1", "conventional-db", "proposed-2", "pastor2009-1", "interp-n"};
 }
 
 std::unique_ptr<Method> make_method(const std::string& id) {
@@ -223,6 +334,7 @@ std::unique_ptr<Method> make_method(const std::string& id) {
   if (id == "conventional-db") return std::make_unique<ConventionalDb>();
   if (id == "proposed-2") return std::make_unique<Proposed2>();
   if (id == "pastor2009-1") return std::make_unique<Pastor2009>();
+  if (id == "interp-n") return std::make_unique<InterpN>();
   std::string valid;
   for (const std::string& m : method_ids()) valid += (valid.empty() ? "" : ", ") + m;
   throw Error("method: expected one of " + valid + ", got '" + id + "'");

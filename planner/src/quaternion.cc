@@ -24,6 +24,17 @@ Eigen::Vector3d rotation_between(const Eigen::Quaterniond& from, const Eigen::Qu
   return 2.0 * log(to * from.conjugate());
 }
 
+Eigen::Vector3d nearest_branch(const Eigen::Vector3d& r, const Eigen::Vector3d& reference) {
+  const double a = r.norm();
+  if (a < 1e-12) return r;
+  const Eigen::Vector3d turn = (2.0 * M_PI / a) * r;
+  Eigen::Vector3d best = r;
+  for (const Eigen::Vector3d& candidate : {Eigen::Vector3d(r - turn), Eigen::Vector3d(r + turn)}) {
+    if ((candidate - reference).squaredNorm() < (best - reference).squaredNorm()) best = candidate;
+  }
+  return best;
+}
+
 double angle_between(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
   return rotation_between(a, b).norm();
 }

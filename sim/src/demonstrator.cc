@@ -117,6 +117,7 @@ struct Knot {
   std::string event;
   bool joint_space = false;  ///< reached by a joint-space move (see Demonstrator::Impl::record)
   bool stop = false;         ///< the hand comes to rest here (ends a sub-movement)
+  bool key = false;          ///< the task's key pose
 };
 
 /// One segment's hand path: a C2 spline over [p; r] (r the rotation vector from the start
@@ -131,8 +132,9 @@ class SegmentPath {
     for (size_t i = 1; i < knots.size(); ++i) {
       if (metric(k.back(), knots[i]) > 1e-9) {
         k.push_back(knots[i]);
-      } else if (!knots[i].event.empty()) {
-        k.back().event = knots[i].event;
+      } else {
+        if (!knots[i].event.empty()) k.back().event = knots[i].event;
+        k.back().key = k.back().key || knots[i].key;
       }
     }
     Eigen::MatrixXd points(k.size(), 6);
@@ -158,6 +160,7 @@ class SegmentPath {
     }
     for (size_t i = 0; i < k.size(); ++i) {
       if (!k[i].event.empty()) events_.push_back({u[i] / spline_->u_end(), k[i].event});
+      if (k[i].key) key_fraction_ = u[i] / spline_->u_end();
     }
   }
 
@@ -173,6 +176,8 @@ class SegmentPath {
   }
   /// (parameter fraction, name) of each event knot.
   const std::vector<std::pair<double, std::string>>& events() const { return events_; }
+  /// Parameter fraction of the key knot, or -1 if the path has none.
+  double key_fraction() const { return key_fraction_; }
 
  private:
   static double metric(const Knot& a, const Knot& b) {
@@ -182,6 +187,7 @@ class SegmentPath {
   Eigen::Quaterniond q_start_;
   std::unique_ptr<CubicSpline> spline_;
   double length_ = 0.0;
+  double key_fraction_ = -1.0;
   std::vector<std::pair<double, std::string>> events_;
 };
 
@@ -295,6 +301,7 @@ struct Demonstrator::Impl {
     k.event = p.event;
     k.joint_space = p.joint_space;
     k.stop = p.stop;
+    k.key = p.key;
     if (p.frame == PoseSpec::Frame::kHome) {
       k.p = home_pose.translation();
       k.q = Eigen::Quaterniond(home_pose.linear());
@@ -354,6 +361,7 @@ struct Demonstrator::Impl {
           qs.resize(n_samples);
           d.events.resize(n_events);
           move_in_joint_space(nearest_configuration(run.front(), seg.name, target_id), duration_samples);
+          if (run.front().key) d.key_sample = static_cast<int>(poses.size()) - 1;
           if (!run.front().event.empty()) {
             d.events.push_back({static_cast<int>(poses.size()) - 1, static_cast<int>(s), run.front().event});
           }
@@ -371,6 +379,7 @@ struct Demonstrator::Impl {
         flush();
         move_in_joint_space(nearest_configuration(k, seg.name, target_id), duration_samples);
         if (!k.event.empty()) d.events.push_back({static_cast<int>(poses.size()) - 1, static_cast<int>(s), k.event});
+        if (k.key) d.key_sample = static_cast<int>(poses.size()) - 1;
       }
       flush();
       if (homing) move_in_joint_space(chain_home(), duration_samples);
@@ -417,7 +426,7 @@ struct Demonstrator::Impl {
   void record_hand_path(const std::vector<Knot>& run, bool lift, int segment, const std::string& name,
                         int target_id, Demonstration& d, const DurationSamples& duration_samples) {
     const DemonstratorParams& dp = task.demonstrator;
-    const Knot current{poses.back().translation(), Eigen::Quaterniond(poses.back().linear()), "", false, false};
+    const Knot current{poses.back().translation(), Eigen::Quaterniond(poses.back().linear()), "", false, false, false};
     std::vector<Knot> knots{current};
     if (lift) {
       const Knot& next = run.front();
@@ -426,7 +435,7 @@ struct Demonstrator::Impl {
                                    std::min(current.p.z(), next.p.z()) + dp.clearance +
                                        dp.clearance_per_metre * horizontal);
       for (double f : {0.25, 0.75}) {
-        Knot arc{current.p + f * (next.p - current.p), current.q.slerp(f, next.q), "", false, false};
+        Knot arc{current.p + f * (next.p - current.p), current.q.slerp(f, next.q), "", false, false, false};
         arc.p.z() = apex;
         knots.push_back(arc);
       }
@@ -437,6 +446,9 @@ struct Demonstrator::Impl {
     const int base = static_cast<int>(poses.size()) - 1;
     for (const auto& [fraction, event] : path.events()) {
       d.events.push_back({base + static_cast<int>(std::lround(min_jerk_inverse(fraction) * n)), segment, event});
+    }
+    if (path.key_fraction() >= 0.0) {
+      d.key_sample = base + static_cast<int>(std::lround(min_jerk_inverse(path.key_fraction()) * n));
     }
     for (int k = 1; k <= n; ++k) {
       const Eigen::Isometry3d pose = path.at(min_jerk(static_cast<double>(k) / n));

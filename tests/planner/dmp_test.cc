@@ -189,6 +189,31 @@ TEST(OrientationDmp, StaysUnitNormReproducesAndReachesGoal) {
   }
 }
 
+TEST(OrientationDmp, ReproducesARotationOfMoreThanHalfATurn) {
+  // 1.3 pi about a tilted axis: the short way round to the goal is the other direction
+  const int n = 301;
+  Trajectory demo;
+  demo.names = {"qw", "qx", "qy", "qz"};
+  demo.t.resize(n);
+  demo.values.resize(n, 4);
+  const Eigen::Vector3d axis = Eigen::Vector3d(0.2, 0.9, -0.3).normalized();
+  for (int k = 0; k < n; ++k) {
+    const Eigen::Quaterniond q = quat::exp(0.5 * 1.3 * M_PI * min_jerk(k / (n - 1.0)) * axis);
+    demo.t(k) = 0.01 * k;
+    demo.values.row(k) << q.w(), q.x(), q.y(), q.z();
+  }
+  const DmpParams p = fit_with(demo, Formulation::kRelative);
+  EXPECT_NEAR(p.orientation_e0.norm(), 1.3 * M_PI, 1e-6) << "the demo's own branch, past pi";
+  const Trajectory rep = rollout(p, demo.dt(), demo.duration());
+  double worst = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const Eigen::Quaterniond a(rep.values(k, 0), rep.values(k, 1), rep.values(k, 2), rep.values(k, 3));
+    const Eigen::Quaterniond b(demo.values(k, 0), demo.values(k, 1), demo.values(k, 2), demo.values(k, 3));
+    worst = std::max(worst, quat::angle_between(a, b));
+  }
+  EXPECT_LT(worst, 0.02);  // [rad]: not the short way round (which is off by up to 0.7 pi)
+}
+
 // Known failure modes of the classic (g - y0) scaling (dmp-landscape.md, paper Sec. III.C):
 // each shows the effect under kIjspeert and its absence under kPastor2009 and kRelative.
 

@@ -133,6 +133,64 @@ TEST(Methods, RejectWrongDemoCountsAndFormulations) {
   EXPECT_THROW(make_method("nearest"), Error);
 }
 
+/// Four relative examples on a 2 x 2 grid of targets (x, z), each with its own shape.
+std::vector<Example> grid_examples() {
+  const Eigen::Vector2d start(0.3, 0.9);
+  std::vector<Example> ex;
+  for (double gx : {0.5, 0.8}) {
+    for (double gz : {0.4, 0.6}) {
+      ex.push_back(example(reach(start, {gx, gz}, 0.1 * gx + 0.2 * gz, 1.5 + gx), dmp::Formulation::kRelative));
+    }
+  }
+  return ex;
+}
+
+TEST(InterpN, AtEveryGridDemoEqualsThatDemosReproduction) {
+  const std::vector<Example> ex = grid_examples();
+  const auto method = make_method("interp-n");
+  for (size_t i = 0; i < ex.size(); ++i) {
+    const Generalization plan = method->generalize(ex, query_for(ex[i], ex[i].target));
+    EXPECT_FALSE(plan.extrapolated);
+    const Trajectory a = dmp::rollout(plan.dmp, 0.01), b = dmp::rollout(ex[i].dmp, 0.01);
+    ASSERT_EQ(a.n_samples(), b.n_samples());
+    EXPECT_LT((a.values - b.values).cwiseAbs().maxCoeff(), kIdentityTol) << "demo " << i;
+  }
+}
+
+TEST(InterpN, BilinearWeightsAtTheCellCentreAreTheMean) {
+  const std::vector<Example> ex = grid_examples();
+  const Eigen::Vector2d centre(0.65, 0.5);
+  const Generalization plan = make_method("interp-n")->generalize(ex, query_for(ex[0], centre));
+  Eigen::MatrixXd mean = Eigen::MatrixXd::Zero(ex[0].dmp.weights.rows(), ex[0].dmp.weights.cols());
+  double tau = 0.0;
+  for (const Example& e : ex) {
+    mean += 0.25 * e.dmp.weights;
+    tau += 0.25 * e.dmp.tau;
+  }
+  EXPECT_LT((plan.dmp.weights - mean).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_NEAR(plan.dmp.tau, tau, 1e-12);
+  EXPECT_EQ(plan.examples_used.size(), 4u);
+  EXPECT_TRUE(make_method("interp-n")->generalize(ex, query_for(ex[0], Eigen::Vector2d(0.9, 0.5))).extrapolated);
+}
+
+TEST(InterpN, OnTwoDemosAlongALineMatchesProposed2) {
+  const Eigen::Vector2d start(0.3, 0.9);
+  const std::vector<Example> ex = {
+      example(reach(start, {0.5, 0.5}, 0.05, 2.0), dmp::Formulation::kRelative),
+      example(reach(start, {0.8, 0.5}, 0.15, 3.0), dmp::Formulation::kRelative)};
+  const Query q = query_for(ex[0], Eigen::Vector2d(0.62, 0.5));
+  const Generalization a = make_method("interp-n")->generalize(ex, q);
+  const Generalization b = make_method("proposed-2")->generalize(ex, q);
+  EXPECT_LT((a.dmp.weights - b.dmp.weights).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_NEAR(a.dmp.tau, b.dmp.tau, 1e-12);
+}
+
+TEST(InterpN, RejectsTargetsThatAreNotAGrid) {
+  std::vector<Example> ex = grid_examples();
+  ex.pop_back();
+  EXPECT_THROW(make_method("interp-n")->generalize(ex, query_for(ex[0], ex[0].target)), Error);
+}
+
 TEST(ProjectionWeight, ClosedForm) {
   const Eigen::Vector2d a(0, 0), b(2, 0);
   EXPECT_DOUBLE_EQ(projection_weight(a, b, Eigen::Vector2d(1, 5)), 0.5);

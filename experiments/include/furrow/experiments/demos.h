@@ -4,7 +4,7 @@
 /// (t + joint names) and <task>_<id>_tool.csv (t,x,y,z,qw,qx,qy,qz of gripper_grasping_frame in
 /// base_footprint). index.csv: target_id, target_x/y/z [m], joints_file, tool_file, duration_s,
 /// segment_ends (last sample of each segment, ';'-separated), segment_names, events
-/// (name@sample, ';'-separated).
+/// (name@sample, ';'-separated), key_sample (the sample at the task's key pose).
 
 #include <cstdint>
 #include <string>

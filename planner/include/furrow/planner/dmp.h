@@ -21,9 +21,13 @@
 /// Weights come from locally weighted regression, Eq. (6): w_i = sum_t Psi_i eps f_t /
 /// sum_t Psi_i eps^2 over the demo samples.
 ///
-/// Orientation (Ude et al. 2014, Eqs. 16-17): tau * etad = alpha_y (beta_y 2 log(qg * conj(q))
-/// - eta) + F_o(x) x, tau * qd = 1/2 eta * q, with eta = tau * omega (world frame). The forcing
-/// term is unscaled (epsilon = x) in every formulation, as in Ude 2014 and movement_primitives.
+/// Orientation (Ude et al. 2014, Eqs. 16-17): tau * etad = alpha_y (beta_y e_o - eta) + F_o(x) x,
+/// tau * qd = 1/2 eta * q, with eta = tau * omega (world frame) and e_o = 2 log(qg * conj(q)).
+/// The forcing term is unscaled (epsilon = x) in every formulation, as in Ude 2014 and
+/// movement_primitives. e_o is unwrapped past pi (quat::nearest_branch): along the demo from its
+/// end (where it is 0) backwards, and in a rollout from the branch of the demo's initial e_o
+/// (orientation_e0) onwards, so a demo that turns more than half a turn is reproduced instead
+/// of being taken the short way round.
 ///
 /// Integration scheme (the same for every method):
 ///   - the phase is exact: x(t) = exp(-alpha_x t / tau);
@@ -99,6 +103,8 @@ struct DmpParams {
   Eigen::Quaterniond q0 = Eigen::Quaterniond::Identity();  ///< start orientation
   Eigen::Quaterniond qg = Eigen::Quaterniond::Identity();  ///< goal orientation
   Eigen::MatrixXd orientation_weights;  ///< (3 x n_basis), empty without orientation
+  /// e_o at the start of the fitted demo, on its unwrapped branch (3) [rad]
+  Eigen::Vector3d orientation_e0 = Eigen::Vector3d::Zero();
 
   int n_dofs() const { return static_cast<int>(dof_names.size()); }
   bool has_orientation() const { return orientation_column >= 0; }
@@ -131,6 +137,7 @@ class DmpState {
   Eigen::VectorXd ydd;      ///< acceleration at t (n_dofs) [units/s^2]
   Eigen::Quaterniond q;     ///< orientation
   Eigen::Vector3d eta;      ///< scaled angular velocity tau*omega (world frame) [rad]
+  Eigen::Vector3d e_o;      ///< orientation error 2 log(qg * conj(q)), unwrapped [rad]
 
   // integrator coefficients and scratch (not part of the physical state)
   Eigen::Matrix2d phi;      ///< exp(A dt)

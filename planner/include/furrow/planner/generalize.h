@@ -13,6 +13,7 @@
 /// | conventional-db | M >= 1   | the example whose target is nearest (Euclidean) to the query's, then as conventional-1 |
 /// | proposed-2      | 2        | relative weights, Eq. (8) per DoF: w(g) = w0 + (w2 - w0)/(g2 - g0) (g - g0) |
 /// | pastor2009-1    | 1        | Hoffmann/Pastor 2009: same weights, new y0 and g, no (g - y0) amplification |
+/// | interp-n        | N (grid) | relative weights, tau and orientation interpolated multilinearly over the demos' target grid |
 ///
 /// Weight lambda. Eq. (8) gives every position DoF its own weight
 /// lambda_d = (g_d - g0_d) / (g2_d - g0_d). What has no coordinate of its own (the orientation goal
@@ -20,6 +21,9 @@
 /// lambda of the query target projected onto the line through the two example targets:
 /// lambda = (t - t0).(t2 - t0) / |t2 - t0|^2. A DoF with g2 == g0 therefore interpolates with that
 /// projected lambda (psi0 when the two targets coincide too), and says so in a warning.
+/// "Coincide" means closer than kSameGoalTol: the goal of a fixed pose (a tool rack, home)
+/// differs between two human demonstrations only by the hand's repeatability, and Eq. (8) would
+/// divide by that noise, turning millimetres of jitter into arbitrarily large weights.
 /// Targets outside the demonstrated range are extrapolated (never clipped) and flagged.
 
 #include <Eigen/Core>
@@ -31,6 +35,10 @@
 #include "furrow/planner/dmp.h"
 
 namespace furrow::generalize {
+
+/// Two demonstrations' goals closer than this on a DoF coincide for Eq. (8) [m]: about 3 SD of
+/// a person's repeatability when returning to a fixed pose (3 mm), rounded up.
+inline constexpr double kSameGoalTol = 0.01;
 
 /// A fitted demonstration, labelled by the task target it was demonstrated for.
 struct Example {

@@ -20,6 +20,11 @@ Eigen::Quaterniond exp(const Eigen::Vector3d& r);
 /// Rotation vector 2 log(to * conj(from)) (3) [rad], expressed in the world frame.
 Eigen::Vector3d rotation_between(const Eigen::Quaterniond& from, const Eigen::Quaterniond& to);
 
+/// The representation r + 2 pi k r/|r| (k in -1, 0, 1) of the rotation vector r nearest to
+/// `reference`: rotation vectors unwrapped past pi, so that a rotation of more than half a turn
+/// stays continuous [rad].
+Eigen::Vector3d nearest_branch(const Eigen::Vector3d& r, const Eigen::Vector3d& reference);
+
 /// Geodesic angle between two orientations, in [0, pi] [rad].
 double angle_between(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b);
 

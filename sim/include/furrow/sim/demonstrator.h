@@ -73,6 +73,7 @@ struct Demonstration {
   std::vector<std::string> segment_names;  ///< (n_segments)
   std::vector<int> segment_end;            ///< last sample index of each segment (n_segments)
   std::vector<DemoEvent> events;
+  int key_sample = 0;  ///< sample at the task's key pose (errors are measured there)
   /// Plain transfers the arm could not follow by hand path within its joint limits, recorded as
   /// joint-space moves to their end instead (see Demonstrator).
   int joint_space_fallbacks = 0;

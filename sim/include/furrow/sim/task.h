@@ -45,6 +45,7 @@ struct PoseSpec {
   std::string event;     ///< "" or what happens when the hand passes here: grasp, release, detach
   bool joint_space = false;  ///< reached by a joint-space move (a change of grip), not a hand path
   bool stop = false;  ///< the hand comes to rest here: a new minimum-jerk movement starts
+  bool key = false;   ///< the task's key pose (errors are reported there); one per task
 };
 
 /// One subtask: a hand path from where the previous segment ended, through `via`, to `end`.
