@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   furrow::cli::add_dmp_commands(app);
   furrow::cli::add_scene_commands(app);
   furrow::cli::add_demos_command(app);
+  furrow::cli::add_episode_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

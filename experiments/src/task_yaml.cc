@@ -17,7 +17,7 @@ sim::Approach parse_approach(const YamlReader& r, const YAML::Node& n, const std
 
 sim::PoseSpec read_pose(const YamlReader& r, const YAML::Node& n, const std::string& key,
                         const sim::TaskSpec& task) {
-  r.check_keys(n, key, {"home", "pose", "target", "tilt", "event", "approach", "joint_space", "stop", "key"});
+  r.check_keys(n, key, {"home", "pose", "target", "tilt", "event", "approach", "joint_space", "stop", "key", "tool_point"});
   sim::PoseSpec p;
   const int kinds = (n["home"] ? 1 : 0) + (n["pose"] ? 1 : 0) + (n["target"] ? 1 : 0);
   if (kinds != 1) r.fail(n, key, "expected exactly one of 'home: true', 'pose: NAME', 'target: [dx, dy, dz]'");
@@ -38,6 +38,7 @@ sim::PoseSpec read_pose(const YamlReader& r, const YAML::Node& n, const std::str
   if (n["joint_space"]) p.joint_space = r.boolean(n["joint_space"], key + ".joint_space");
   if (n["stop"]) p.stop = r.boolean(n["stop"], key + ".stop");
   if (n["key"]) p.key = r.boolean(n["key"], key + ".key");
+  if (n["tool_point"]) p.tool_point = r.vec3(n["tool_point"], key + ".tool_point");
   if (n["approach"]) {
     p.has_approach = true;
     p.approach = parse_approach(r, n["approach"], key + ".approach");

@@ -84,6 +84,15 @@
     <camera name="back" pos="-1.3 0.9 1.8" xyaxes="-0.5767 -0.8170 0.0000 0.4207 -0.2970 0.8572" fovy="45"/>
   </worldbody>
 
+  <contact>
+    <!-- the executor carries a grasped object kinematically (sim/src/held_objects.h): the
+         hand neither pushes nor squeezes the object it picks up, so approaching it cannot
+         knock it out of place; the arm and the rest of the scene still collide with it -->
+    <exclude body1="gripper_link" body2="trowel"/>
+    <exclude body1="gripper_right_finger_link" body2="trowel"/>
+    <exclude body1="gripper_left_finger_link" body2="trowel"/>
+  </contact>
+
   <keyframe>
     <!-- robot home (torso 0.15; arm 0.20 -1.34 -0.20 1.94 -1.57 1.37 0; fingers 0.02), then
          every free object at its home pose (pos, quat w x y z) -->

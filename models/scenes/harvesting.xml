@@ -41,7 +41,7 @@
     <geom name="floor" type="plane" size="4 4 0.05" material="floor_mat"/>
     <!-- vertical support (trellis): two posts and five horizontal wires, one per grid row;
          the 5 x 5 fruit target plane is x = 0.6, y -0.4 .. -0.1, z 0.7 .. 1 -->
-    <body name="support" pos="0.78 0 0">
+    <body name="support" pos="0.88 0 0">
       <geom name="support_post_a" class="wood" type="box" size="0.025 0.025 0.6" pos="0 0.12 0.6"/>
       <geom name="support_post_b" class="wood" type="box" size="0.025 0.025 0.6" pos="0 -0.62 0.6"/>
       <geom name="support_wire_0" class="metal" type="capsule" size="0.003" fromto="0 0.1 0.775 0 -0.6 0.775"/>
@@ -49,11 +49,11 @@
       <geom name="support_wire_2" class="metal" type="capsule" size="0.003" fromto="0 0.1 0.925 0 -0.6 0.925"/>
       <geom name="support_wire_3" class="metal" type="capsule" size="0.003" fromto="0 0.1 1 0 -0.6 1"/>
       <geom name="support_wire_4" class="metal" type="capsule" size="0.003" fromto="0 0.1 1.075 0 -0.6 1.075"/>
-      <site name="fruit_row_0" pos="-0.18 -0.4 0.85" size="0.01" group="4"/>
-      <site name="fruit_row_1" pos="-0.18 -0.325 0.85" size="0.01" group="4"/>
-      <site name="fruit_row_2" pos="-0.18 -0.25 0.85" size="0.01" group="4"/>
-      <site name="fruit_row_3" pos="-0.18 -0.175 0.85" size="0.01" group="4"/>
-      <site name="fruit_row_4" pos="-0.18 -0.1 0.85" size="0.01" group="4"/>
+      <site name="fruit_row_0" pos="-0.28 -0.4 0.85" size="0.01" group="4"/>
+      <site name="fruit_row_1" pos="-0.28 -0.325 0.85" size="0.01" group="4"/>
+      <site name="fruit_row_2" pos="-0.28 -0.25 0.85" size="0.01" group="4"/>
+      <site name="fruit_row_3" pos="-0.28 -0.175 0.85" size="0.01" group="4"/>
+      <site name="fruit_row_4" pos="-0.28 -0.1 0.85" size="0.01" group="4"/>
     </body>
     <!-- the fruit (free): until it is detached the executor holds it at its target with a
          per-episode force (xfrc_applied); at home it is at the middle target. Its stem is
@@ -79,6 +79,15 @@
     <camera name="top" pos="0.35 -0.3 3" xyaxes="1.0000 0.0000 0.0000 -0.0000 1.0000 0.0000" fovy="45"/>
     <camera name="back" pos="-1.3 0.9 1.8" xyaxes="-0.5655 -0.8247 0.0000 0.3796 -0.2603 0.8878" fovy="45"/>
   </worldbody>
+
+  <contact>
+    <!-- the executor carries a grasped object kinematically (sim/src/held_objects.h): the
+         hand neither pushes nor squeezes the object it picks up, so approaching it cannot
+         knock it out of place; the arm and the rest of the scene still collide with it -->
+    <exclude body1="gripper_link" body2="fruit"/>
+    <exclude body1="gripper_right_finger_link" body2="fruit"/>
+    <exclude body1="gripper_left_finger_link" body2="fruit"/>
+  </contact>
 
   <keyframe>
     <!-- robot home (torso 0.15; arm 0.20 -1.34 -0.20 1.94 -1.57 1.37 0; fingers 0.02), then

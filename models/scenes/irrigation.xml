@@ -99,19 +99,28 @@
     <body name="watering_can" pos="0.36 -0.62 0.451">
       <freejoint name="watering_can_free"/>
       <geom name="can_body" type="cylinder" size="0.06 0.08" pos="0 0 0.08" mass="0.35" rgba="0.1 0.55 0.3 1"/>
-      <geom name="can_spout" type="capsule" size="0.008" fromto="0.05 0 0.04 0.16 0 0.15" mass="0.03" rgba="0.1 0.55 0.3 1"/>
-      <geom name="can_rose" type="cylinder" size="0.016 0.006" pos="0.165 0 0.155" euler="0 1.0 0" mass="0.01" rgba="0.1 0.45 0.25 1"/>
+      <geom name="can_spout" type="capsule" size="0.008" fromto="0.05 0 0.05 0.08 0 0.10" mass="0.03" rgba="0.1 0.55 0.3 1"/>
+      <geom name="can_rose" type="cylinder" size="0.016 0.006" pos="0.084 0 0.106" euler="0 1.0 0" mass="0.01" rgba="0.1 0.45 0.25 1"/>
       <geom name="can_handle_post_a" type="box" size="0.006 0.006 0.03" pos="0.035 0 0.19" mass="0.01" rgba="0.1 0.45 0.25 1"/>
       <geom name="can_handle_post_b" type="box" size="0.006 0.006 0.03" pos="-0.035 0 0.19" mass="0.01" rgba="0.1 0.45 0.25 1"/>
       <geom name="can_handle" type="capsule" size="0.01 0.035" pos="0 0 0.22" euler="0 1.5707963 0" mass="0.02" rgba="0.1 0.45 0.25 1"/>
       <site name="can_grasp" pos="0 0 0.22" size="0.01" group="4"/>
-      <site name="can_spout_tip" pos="0.172 0 0.16" size="0.01" group="4"/>
+      <site name="can_spout_tip" pos="0.09 0 0.11" size="0.01" group="4"/>
     </body>
     <camera name="front" pos="1.75 -1.25 1.6" xyaxes="0.5755 0.8178 -0.0000 -0.4389 0.3089 0.8438" fovy="45"/>
     <camera name="side" pos="0.35 -2.6 1.25" xyaxes="0.9998 -0.0217 0.0000 0.0063 0.2910 0.9567" fovy="45"/>
     <camera name="top" pos="0.35 -0.3 3" xyaxes="1.0000 0.0000 0.0000 -0.0000 1.0000 0.0000" fovy="45"/>
     <camera name="back" pos="-1.3 0.9 1.8" xyaxes="-0.5767 -0.8170 0.0000 0.4207 -0.2970 0.8572" fovy="45"/>
   </worldbody>
+
+  <contact>
+    <!-- the executor carries a grasped object kinematically (sim/src/held_objects.h): the
+         hand neither pushes nor squeezes the object it picks up, so approaching it cannot
+         knock it out of place; the arm and the rest of the scene still collide with it -->
+    <exclude body1="gripper_link" body2="watering_can"/>
+    <exclude body1="gripper_right_finger_link" body2="watering_can"/>
+    <exclude body1="gripper_left_finger_link" body2="watering_can"/>
+  </contact>
 
   <keyframe>
     <!-- robot home (torso 0.15; arm 0.20 -1.34 -0.20 1.94 -1.57 1.37 0; fingers 0.02), then

@@ -70,14 +70,16 @@
       <geom name="hole_23" class="marker" type="cylinder" size="0.018 0.0005" pos="0.120 0.000 0.5005" rgba="0.12 0.07 0.04 1"/>
       <geom name="hole_24" class="marker" type="cylinder" size="0.018 0.0005" pos="0.120 0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
     </body>
-    <!-- seed tray on a stand: plate with a low rim -->
+    <!-- seed tray on a stand: plate with a low rim. 0.18 x 0.20: with the former 0.14 depth
+         the rim at y -0.514 lay under the finger pads of the top-down grasp at the seed
+         (0.13, -0.55), 9-11 mm deep -->
     <body name="seed_tray" pos="0.18 -0.58 0">
       <geom name="tray_stand" class="metal" type="box" size="0.04 0.04 0.245" pos="0 0 0.245"/>
-      <geom name="tray_plate" class="plastic" type="box" size="0.09 0.07 0.005" pos="0 0 0.495" rgba="0.15 0.15 0.15 1"/>
-      <geom name="tray_rim_px" class="plastic" type="box" size="0.004 0.07 0.01" pos="0.086 0 0.51" rgba="0.15 0.15 0.15 1"/>
-      <geom name="tray_rim_nx" class="plastic" type="box" size="0.004 0.07 0.01" pos="-0.086 0 0.51" rgba="0.15 0.15 0.15 1"/>
-      <geom name="tray_rim_py" class="plastic" type="box" size="0.09 0.004 0.01" pos="0 0.066 0.51" rgba="0.15 0.15 0.15 1"/>
-      <geom name="tray_rim_ny" class="plastic" type="box" size="0.09 0.004 0.01" pos="0 -0.066 0.51" rgba="0.15 0.15 0.15 1"/>
+      <geom name="tray_plate" class="plastic" type="box" size="0.09 0.1 0.005" pos="0 0 0.495" rgba="0.15 0.15 0.15 1"/>
+      <geom name="tray_rim_px" class="plastic" type="box" size="0.004 0.1 0.01" pos="0.086 0 0.51" rgba="0.15 0.15 0.15 1"/>
+      <geom name="tray_rim_nx" class="plastic" type="box" size="0.004 0.1 0.01" pos="-0.086 0 0.51" rgba="0.15 0.15 0.15 1"/>
+      <geom name="tray_rim_py" class="plastic" type="box" size="0.09 0.004 0.01" pos="0 0.096 0.51" rgba="0.15 0.15 0.15 1"/>
+      <geom name="tray_rim_ny" class="plastic" type="box" size="0.09 0.004 0.01" pos="0 -0.096 0.51" rgba="0.15 0.15 0.15 1"/>
       <geom name="tray_seed_1" class="marker" type="sphere" size="0.008" pos="-0.02 0.03 0.508" rgba="0.85 0.75 0.45 1"/>
       <geom name="tray_seed_2" class="marker" type="sphere" size="0.008" pos="0.01 0.03 0.508" rgba="0.85 0.75 0.45 1"/>
       <geom name="tray_seed_3" class="marker" type="sphere" size="0.008" pos="0.04 0.03 0.508" rgba="0.85 0.75 0.45 1"/>
@@ -86,16 +88,28 @@
       <geom name="tray_seed_6" class="marker" type="sphere" size="0.008" pos="0.01 -0.03 0.508" rgba="0.85 0.75 0.45 1"/>
       <geom name="tray_seed_7" class="marker" type="sphere" size="0.008" pos="0.04 -0.03 0.508" rgba="0.85 0.75 0.45 1"/>
     </body>
-    <!-- the seed to plant (free): a small sphere in the tray -->
+    <!-- the seed to plant (free): a small sphere in the tray. condim 6 with 1 mm rolling
+         friction: a seed does not roll on soft soil (with condim 4 a sphere dropped with the
+         hand's few cm/s keeps rolling for ever on the frictionless-rolling soil box) -->
     <body name="seed" pos="0.13 -0.55 0.509">
       <freejoint name="seed_free"/>
-      <geom name="seed" type="sphere" size="0.008" mass="0.005" rgba="0.85 0.75 0.45 1" condim="4"/>
+      <geom name="seed" type="sphere" size="0.008" mass="0.005" rgba="0.85 0.75 0.45 1" condim="6"
+            friction="1 0.005 0.001"/>
     </body>
     <camera name="front" pos="1.75 -1.25 1.6" xyaxes="0.5755 0.8178 -0.0000 -0.4389 0.3089 0.8438" fovy="45"/>
     <camera name="side" pos="0.35 -2.6 1.25" xyaxes="0.9998 -0.0217 0.0000 0.0063 0.2910 0.9567" fovy="45"/>
     <camera name="top" pos="0.35 -0.3 3" xyaxes="1.0000 0.0000 0.0000 -0.0000 1.0000 0.0000" fovy="45"/>
     <camera name="back" pos="-1.3 0.9 1.8" xyaxes="-0.5767 -0.8170 0.0000 0.4207 -0.2970 0.8572" fovy="45"/>
   </worldbody>
+
+  <contact>
+    <!-- the executor carries a grasped object kinematically (sim/src/held_objects.h): the
+         hand neither pushes nor squeezes the object it picks up, so approaching it cannot
+         knock it out of place; the arm and the rest of the scene still collide with it -->
+    <exclude body1="gripper_link" body2="seed"/>
+    <exclude body1="gripper_right_finger_link" body2="seed"/>
+    <exclude body1="gripper_left_finger_link" body2="seed"/>
+  </contact>
 
   <keyframe>
     <!-- robot home (torso 0.15; arm 0.20 -1.34 -0.20 1.94 -1.57 1.37 0; fingers 0.02), then

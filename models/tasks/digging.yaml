@@ -29,6 +29,7 @@ approach: down
 # just above the handle top, so the trowel's tip is 0.239 m below the grasp frame.
 poses:
   trowel: [0.32, -0.63, 0.75]
+  over_trowel: [0.32, -0.63, 0.85]   # the hand comes down onto the handle from above
   bucket: [0.10, -0.64, 0.70]   # over the bucket: the tip 0.06 m above its rim (0.35)
   ready: [0.45, -0.30, 0.85]    # out in front of the robot over the bed: where a
                                 # person unfolding the tucked arm pulls the hand first, clear of
@@ -36,7 +37,7 @@ poses:
 
 segments:
   - name: tool_reaching
-    via: [{pose: ready}]
+    via: [{pose: ready}, {pose: over_trowel, stop: true}]
     to: {pose: trowel, event: grasp}
   - name: digging
     lift: true
@@ -49,6 +50,7 @@ segments:
     to: {pose: bucket, tilt: -0.6}    # tip the trowel over the bucket (about 35 degrees)
   - name: tool_placing
     lift: true
+    via: [{pose: over_trowel, stop: true}]
     to: {pose: trowel, event: release}
   - name: homing                      # up over the ready pose, then the arm folds back (joint space)
     via: [{pose: ready}]

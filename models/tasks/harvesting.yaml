@@ -23,7 +23,7 @@ tolerances: {position_m: 0.02, orientation_rad: 0.20}
 approach: forward
 
 poses:
-  crate: [0.30, -0.58, 0.55]    # the hand over the crate, the fruit 0.10 m above its walls (0.40)
+  crate: [0.30, -0.58, 0.50]    # the fruit over the crate's middle, 0.10 m above its walls (0.40)
   ready: [0.45, -0.30, 0.85]    # out in front of the robot, the tool pointing down: where a
                                 # person unfolding the tucked arm pulls the hand first, clear of
                                 # the torso and the head
@@ -32,15 +32,15 @@ segments:
   - name: vegetable_reaching
     via:
       - {pose: ready, approach: down}          # the arm unfolds to the ready pose (joint space)
-      - {target: [-0.08, 0.0, 0.0], joint_space: true}   # turns the hand to face the fruit (rests)
-    to: {target: [-0.05, 0.0, 0.0], event: grasp, key: true}   # the fruit between the pads
+      - {target: [0.0, 0.0, 0.0], tool_point: [0.10, 0.0, 0.0], joint_space: true}   # turns the hand to face the fruit, 5 cm short
+    to: {target: [0.0, 0.0, 0.0], tool_point: [0.05, 0.0, 0.0], event: grasp, key: true}   # the fruit between the pads
   - name: detaching
-    to: {target: [-0.06, 0.0, -0.07], event: detach}   # pull it back and down off its stem (how
+    to: {target: [-0.02, 0.0, -0.07], tool_point: [0.05, 0.0, 0.0], event: detach}   # pull it down (and a little back) off its stem (how
                                                        # far back: bounded by the elbow limit up high)
   - name: placing
     lift: true
-    to: {pose: crate, approach: down, joint_space: true, event: release}   # turn the hand over
-  - name: homing                      # up to the ready pose, then the arm folds back (joint space)
+    to: {pose: crate, approach: down, tool_point: [0.05, 0.0, 0.0], joint_space: true, event: release}   # turn the hand over
+  - name: homing                      # to the ready pose, then the arm folds back (joint space)
     via: [{pose: ready, approach: down, joint_space: true}]
     to: {home: true}
 

@@ -23,28 +23,35 @@ middle_target: 12              # conventional-1's and pastor2009-1's demonstrati
 # home pose is at y 0.17), from the soil (0.50; the can's bottom is 0.27 below the grasp frame)
 # to 1.20 m.
 workspace: {min: [-0.10, -0.80, 0.50], max: [0.85, 0.25, 1.20]}
-tolerances: {position_m: 0.05, orientation_rad: 0.30}
+# the water lands within reach of the rose: 0.09 m out from the can's axis, plus the rose's own
+# spray radius of 0.05 m
+tolerances: {position_m: 0.14, orientation_rad: 0.30}
 approach: down
 
 # The can's top handle is at z 0.671 on its stand: the palm sits just above it.
 poses:
   can: [0.36, -0.62, 0.72]
+  over_can: [0.36, -0.62, 0.82]   # the hand comes down onto the handle from above
   ready: [0.45, -0.30, 0.85]    # out in front of the robot over the bed: where a
                                 # person unfolding the tucked arm pulls the hand first, clear of
                                 # the torso and the head
 
 segments:
   - name: can_reaching
-    via: [{pose: ready}]
+    via: [{pose: ready}, {pose: over_can, stop: true}]
     to: {pose: can, event: grasp}
   - name: irrigation
     lift: true
+    # The hand holds the can over the seeds; the rose (0.09 m out from the can's axis) waters
+    # the patch around them. (Putting the rose itself over every target is out of Tiago's reach
+    # for the rows nearest the robot.)
     via:
       - {target: [0.0, 0.0, 0.35], stop: true}  # the can over the seeds, its bottom 8 cm up
       - {target: [0.0, 0.0, 0.35], tilt: -0.3, stop: true, key: true}  # tilt it (17 degrees): pour
     to: {target: [0.0, 0.0, 0.38]}              # level again, and lift
   - name: can_placing
     lift: true
+    via: [{pose: over_can, stop: true}]
     to: {pose: can, event: release}
   - name: homing                      # up over the ready pose, then the arm folds back (joint space)
     via: [{pose: ready}]

@@ -26,16 +26,18 @@ tolerances: {position_m: 0.02, orientation_rad: 0.20}
 approach: down
 
 poses:
-  seed: [0.13, -0.55, 0.600]   # fingertips at the seed (r 0.008) lying on the tray
+  seed: [0.13, -0.55, 0.610]   # fingertips 1 cm over the tray plate, around the seed (r 0.008)
+  over_seed: [0.13, -0.55, 0.70]   # the hand comes down onto the seed from above
   ready: [0.45, -0.30, 0.85]    # out in front of the robot over the bed: where a
                                # person unfolding the tucked arm pulls the hand first, clear of
                                # the torso and the head
 
 segments:
   - name: seed_reaching
-    via: [{pose: ready}]
+    via: [{pose: ready}, {pose: over_seed, stop: true}]
     to: {pose: seed, event: grasp}
   - name: seed_placing
+    lift: true                                       # up and over the tray's rim
     via:
       - {target: [0.0, 0.0, 0.20], stop: true}       # above the hole: a pause to aim
       - {target: [0.0, 0.0, 0.15], event: release, key: true}   # fingertips 5 cm above the hole: let go

@@ -19,6 +19,9 @@ constexpr int kArcSamples = 64;
 /// IK success bounds for a recorded sample: a person's hand is not placed more precisely.
 constexpr double kIkPositionTol = 1e-4;     // [m]
 constexpr double kIkOrientationTol = 1e-3;  // [rad]
+/// Length charged per radian of joint travel in a joint-space move [m/rad]: about the lever of
+/// Tiago's forearm, so a reconfiguration takes as long as moving the hand that far.
+constexpr double kReconfigurationLength = 0.3;
 /// Seeds tried, and the generator's seed, when unfolding the arm to a segment's first via point.
 constexpr int kUnfoldAttempts = 32;
 constexpr std::uint64_t kUnfoldSeed = 0x5eed;
@@ -302,14 +305,9 @@ struct Demonstrator::Impl {
     k.joint_space = p.joint_space;
     k.stop = p.stop;
     k.key = p.key;
-    if (p.frame == PoseSpec::Frame::kHome) {
-      k.p = home_pose.translation();
-      k.q = Eigen::Quaterniond(home_pose.linear());
-      return k;
-    }
-    k.p = p.frame == PoseSpec::Frame::kTarget ? Eigen::Vector3d(target + p.position) : p.position;
-    k.q = tool_orientation(p.has_approach ? p.approach : task.approach, p.frame == PoseSpec::Frame::kTarget ? target : k.p,
-                           task.demonstrator.yaw_offset, p.tilt);
+    const Eigen::Isometry3d pose = nominal_pose(task, p, target, home_pose);
+    k.p = pose.translation();
+    k.q = Eigen::Quaterniond(pose.linear());
     return k;
   }
 
@@ -327,6 +325,7 @@ struct Demonstrator::Impl {
     d.target = target;
     poses.assign(1, home_pose);
     qs.assign(1, chain_home());
+    unfolded.resize(0);
     ik.set_posture(working_posture(target));
     for (size_t s = 0; s < task.segments.size(); ++s) {
       const SegmentSpec& seg = task.segments[s];
@@ -377,12 +376,18 @@ struct Demonstrator::Impl {
           continue;
         }
         flush();
-        move_in_joint_space(nearest_configuration(k, seg.name, target_id), duration_samples);
+        const Eigen::VectorXd q = nearest_configuration(k, seg.name, target_id);
+        if (s == 0 && &k == &knots.front()) unfolded = q;
+        move_in_joint_space(q, duration_samples);
         if (!k.event.empty()) d.events.push_back({static_cast<int>(poses.size()) - 1, static_cast<int>(s), k.event});
         if (k.key) d.key_sample = static_cast<int>(poses.size()) - 1;
       }
       flush();
-      if (homing) move_in_joint_space(chain_home(), duration_samples);
+      if (homing) {
+        // fold back the way the arm unfolded: through the configuration it unfolded into
+        if (unfolded.size() > 0) move_in_joint_space(unfolded, duration_samples);
+        move_in_joint_space(chain_home(), duration_samples);
+      }
       d.segment_names.push_back(seg.name);
       d.segment_end.push_back(static_cast<int>(poses.size()) - 1);
     }
@@ -509,9 +514,12 @@ struct Demonstrator::Impl {
     chain.forward(q1, fk_data);
     const Eigen::Isometry3d to = chain.frame_pose(grasp_frame, fk_data);
     const Eigen::Isometry3d& from = poses.back();
-    const double length = (to.translation() - from.translation()).norm() +
-                          kRotationLength * quat::angle_between(Eigen::Quaterniond(from.linear()),
-                                                                Eigen::Quaterniond(to.linear()));
+    // Fitts' D: the hand's displacement, or the arm's reconfiguration (kReconfigurationLength
+    // metres per radian of joint travel) when that is longer
+    const double length = std::max((to.translation() - from.translation()).norm() +
+                                       kRotationLength * quat::angle_between(Eigen::Quaterniond(from.linear()),
+                                                                             Eigen::Quaterniond(to.linear())),
+                                   kReconfigurationLength * (q1 - q0).norm());
     const int n = duration_samples(length);
     for (int k = 1; k <= n; ++k) {
       qs.push_back(q0 + (q1 - q0) * min_jerk(static_cast<double>(k) / n));
@@ -547,6 +555,7 @@ struct Demonstrator::Impl {
   // the recording under way
   std::vector<Eigen::Isometry3d> poses;  ///< intended hand pose per sample
   std::vector<Eigen::VectorXd> qs;       ///< joint configuration per sample
+  Eigen::VectorXd unfolded;              ///< where the arm unfolded to from home (empty: nowhere)
 };
 
 Demonstrator::Demonstrator(const TaskSpec& task, const kinematics::Chain& chain)
@@ -566,6 +575,19 @@ Demonstration Demonstrator::record(int target_id, std::uint64_t seed) {
 Demonstration Demonstrator::record_at(const Eigen::Vector3d& target, int target_id, std::uint64_t seed) {
   if (!target.allFinite()) throw Error(impl_->task.source + ": target is not finite");
   return impl_->record(target, target_id, seed);
+}
+
+Eigen::Isometry3d nominal_pose(const TaskSpec& task, const PoseSpec& p, const Eigen::Vector3d& target,
+                               const Eigen::Isometry3d& home) {
+  if (p.frame == PoseSpec::Frame::kHome) return home;
+  const Eigen::Vector3d point = p.frame == PoseSpec::Frame::kTarget ? Eigen::Vector3d(target + p.position) : p.position;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = tool_orientation(p.has_approach ? p.approach : task.approach,
+                                   p.frame == PoseSpec::Frame::kTarget ? target : point,
+                                   task.demonstrator.yaw_offset, p.tilt)
+                      .toRotationMatrix();
+  pose.translation() = point - pose.linear() * p.tool_point;
+  return pose;
 }
 
 Trajectory tool_from_joints(const kinematics::Chain& chain, const Trajectory& joints,

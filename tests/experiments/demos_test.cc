@@ -50,15 +50,7 @@ const std::map<std::string, Recorded>& all_demos() {
   return recorded;
 }
 
-Eigen::Vector3d nominal_end(const sim::SegmentSpec& seg,
-                            const Eigen::Vector3d& target, const Eigen::Vector3d& home) {
-  switch (seg.end.frame) {
-    case sim::PoseSpec::Frame::kHome: return home;
-    case sim::PoseSpec::Frame::kFixed: return seg.end.position;
-    case sim::PoseSpec::Frame::kTarget: return target + seg.end.position;
-  }
-  return home;
-}
+
 
 TEST(Demonstrator, SameSeedSameBytesOtherSeedOtherDemos) {
   const ScratchDir dir;
@@ -129,13 +121,13 @@ TEST(Demonstrator, HandPathJerkIsBoundedAndTheRecordingFollowsIt) {
 
 TEST(Demonstrator, SegmentEndsMatchTheirViaPoints) {
   const kinematics::Chain chain = io::load_tiago_chain();
-  const Eigen::Vector3d home = chain.pose(sim::chain_home(), "gripper_grasping_frame").translation();
+  const Eigen::Isometry3d home = chain.pose(sim::chain_home(), "gripper_grasping_frame");
   for (const auto& [name, rec] : all_demos()) {
     for (const sim::Demonstration& d : rec.demos) {
       ASSERT_EQ(d.segment_end.size(), rec.task.segments.size());
       EXPECT_EQ(d.segment_end.back(), d.tool.n_samples() - 1);
       for (size_t s = 0; s < rec.task.segments.size(); ++s) {
-        const Eigen::Vector3d want = nominal_end(rec.task.segments[s], d.target, home);
+        const Eigen::Vector3d want = sim::nominal_pose(rec.task, rec.task.segments[s].end, d.target, home).translation();
         const Eigen::Vector3d got = d.tool.values.row(d.segment_end[s]).head<3>().transpose();
         const double bound = rec.task.segments[s].end.frame == sim::PoseSpec::Frame::kHome ? kToolVsHandTol
                                                                                           : kJitterBound + kToolVsHandTol;

@@ -6,3 +6,4 @@ target_include_directories(sim_tiago_model_test SYSTEM PRIVATE ${urdfdom_INCLUDE
 furrow_add_test(sim_scenes_test SOURCES scenes_test.cc LIBS furrow_sim)
 furrow_add_test(sim_render_test SOURCES render_test.cc LIBS furrow_sim)
 furrow_add_test(sim_kinematics_agreement_test SOURCES kinematics_agreement_test.cc LIBS furrow_sim furrow_kinematics)
+furrow_add_test(sim_executor_test SOURCES executor_test.cc LIBS furrow_experiments)

@@ -19,6 +19,9 @@ std::string resolve_scene(const std::string& scene);
 /// `furrow demos`: the simulated demonstrator's recordings of a task.
 void add_demos_command(CLI::App& app);
 
+/// `furrow plan` and `furrow episode`: one method at one target.
+void add_episode_commands(CLI::App& app);
+
 /// `furrow run`: the main job.
 void add_run_command(CLI::App& app);
 

@@ -55,6 +55,12 @@ Eigen::VectorXd chain_home();
 Eigen::Quaterniond tool_orientation(Approach approach, const Eigen::Vector3d& position,
                                     double yaw_offset, double tilt);
 
+/// Nominal pose of the grasp frame for `pose` at `target` (before the demonstrator's jitter):
+/// home, a fixed pose or a target offset, with the tool orientation of the task's approach and
+/// the pose's tool_point moved onto the position. `home` is the grasp frame at the home posture.
+Eigen::Isometry3d nominal_pose(const TaskSpec& task, const PoseSpec& pose, const Eigen::Vector3d& target,
+                               const Eigen::Isometry3d& home);
+
 /// A timed event of a demonstration (grasp, release, detach).
 struct DemoEvent {
   int sample = 0;      ///< sample index at which the hand passes the event's pose

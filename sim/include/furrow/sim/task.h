@@ -46,6 +46,10 @@ struct PoseSpec {
   bool joint_space = false;  ///< reached by a joint-space move (a change of grip), not a hand path
   bool stop = false;  ///< the hand comes to rest here: a new minimum-jerk movement starts
   bool key = false;   ///< the task's key pose (errors are reported there); one per task
+  /// A point of the tool (or of the object it holds) in the tool frame [m]: the pose puts this
+  /// point, rather than the grasp frame, at `position` (the spout over the seeds, the fruit
+  /// between the finger pads).
+  Eigen::Vector3d tool_point = Eigen::Vector3d::Zero();
 };
 
 /// One subtask: a hand path from where the previous segment ended, through `via`, to `end`.

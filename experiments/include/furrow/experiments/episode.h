@@ -1,0 +1,140 @@
+#pragma once
+/// \file episode.h
+/// One episode: a method plans the whole task for a target from the demonstrations it is given,
+/// IK maps the plan onto the robot, MuJoCo executes it, and the outcome is judged.
+///
+/// IK. The plan is mapped onto the robot by warm-started IK within the joint limits whose
+/// null-space posture follows the demonstrated joints at the same phase (kinesthetic demos
+/// record joints: the arm configuration is part of what was shown).
+///
+/// Planning. Every segment of the task is one DMP per position DoF plus a quaternion DMP, fitted
+/// to that segment of each demonstration the method uses (with the method's formulation) and
+/// generalised to the episode's target: the query's target is the task target, its start is
+/// where the previous planned segment ended (home for the first), its goal is the segment's
+/// nominal end pose for that target (task YAML, without the demonstrator's jitter). The goal
+/// orientation is left to the method (conventional: the demo's; proposed/interp: interpolated).
+///
+/// Success, paper Sec. IV.B.1 and DESIGN.md, first failure wins:
+///   degenerate   a conventional fit is undefined (a demo DoF with g == y0)
+///   workspace    a planned sample outside the task's workspace box (the paper's own rule,
+///                reported alone as paper_success)
+///   ik           a planned sample the IK cannot reach
+///   joint-limit  ... because a joint is pinned at its limit
+///   unstable     MuJoCo warned or went non-finite
+///   collision    an unintended contact (arm, torso or gripper against the scene or itself)
+///   tracking     the grasp site left the plan by more than 2 cm
+///   goal         the task's goal was not met (executor.h)
+
+#include <Eigen/Geometry>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "furrow/kinematics/chain.h"
+#include "furrow/planner/dmp.h"
+#include "furrow/sim/demonstrator.h"
+#include "furrow/sim/engine.h"
+#include "furrow/sim/executor.h"
+#include "furrow/sim/task.h"
+
+namespace furrow::episode {
+
+/// A method and its parameters.
+struct MethodSpec {
+  std::string method = "proposed-2";  ///< conventional-1 | conventional-db | proposed-2 | pastor2009-1 | interp-n
+  int db_size = 0;                    ///< conventional-db: demos in the database; interp-n: 4 or 9
+  bool workspace_guard = false;       ///< clamp every planned sample into the workspace box
+  int n_kernels = 50;                 ///< kernels per DoF
+  /// "conventional-db/9", "interp-n/4", "proposed-2" (+ "+guard").
+  std::string label() const;
+};
+
+/// Throws furrow::Error for an unknown method or a db_size it cannot use.
+void validate(const MethodSpec& spec, const sim::TaskSpec& task);
+
+/// Target ids of the k-demo database: farthest-point sampling on the grid from the middle
+/// target (k = 1 is the middle target, k = 25 the whole grid); among equally far candidates the
+/// lowest id wins. Deterministic.
+std::vector<int> farthest_point_targets(const sim::TaskSpec& task, int k);
+
+/// The demonstrations a method uses, by target id: the middle target (conventional-1,
+/// pastor2009-1), the boundary targets (proposed-2), farthest-point sampling (conventional-db),
+/// or the sub-grid of rows and columns {0, 4} (interp-n/4) or {0, 2, 4} (interp-n/9).
+std::vector<int> database_targets(const sim::TaskSpec& task, const MethodSpec& spec);
+
+/// A planned task in Cartesian space.
+struct TaskPlan {
+  Trajectory tool;                  ///< t,x,y,z,qw,qx,qy,qz at the demos' rate
+  std::vector<int> segment_end;     ///< last sample of each segment
+  std::vector<sim::DemoEvent> events;
+  int key_sample = 0;
+  std::vector<int> demos_used;      ///< target ids
+  std::vector<std::string> warnings;
+  bool extrapolated = false;
+  std::string degenerate;           ///< why a conventional fit is undefined, "" if it is not
+  double max_workspace_violation = 0.0;  ///< before the guard [m]
+  bool paper_success = false;       ///< every sample inside the workspace box, before the guard
+  /// The first demonstration's joints at the same phase of each segment (n x 8): the posture
+  /// the IK's null space leans toward, so the robot keeps the demonstrated arm configuration.
+  Eigen::MatrixXd reference_joints;
+};
+
+/// Everything an episode measured (one row of episodes.csv).
+struct EpisodeResult {
+  std::string task, method;
+  int db_size = 0;
+  bool workspace_guard = false;
+  int target_id = 0;
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  bool success = false;
+  bool paper_success = false;
+  std::string reason;           ///< "" on success, else the first failure (see the file comment)
+  std::string detail;           ///< what the reason measured
+  double npe = 0.0;             ///< Eq. 9, mean over segments [-]
+  double hli = 0.0;             ///< Eq. 10 [m/s^2]
+  double key_position_error = 0.0;     ///< plan vs demo at the key pose [m]
+  double key_orientation_error = 0.0;  ///< [rad]
+  double max_workspace_violation = 0.0;  ///< [m]
+  double max_tracking_error = 0.0;       ///< [m]; 0 when not executed
+  int n_collisions = 0;
+  bool extrapolated = false;
+  int n_warnings = 0;
+  double plan_ms = 0.0, ik_ms = 0.0, sim_ms = 0.0, total_ms = 0.0;
+  TaskPlan plan;                ///< the plan (not written to episodes.csv)
+  sim::ExecutionResult execution;  ///< the run (empty when not executed)
+};
+
+/// Runs episodes of one task. Caches fitted demonstrations; not thread-safe: one per worker.
+class EpisodeRunner {
+ public:
+  /// `demos`: the task's demonstrations by target id (all of the grid). `model`: the task's
+  /// scene, shared read-only and kept by reference: it must outlive the runner, unmoved.
+  EpisodeRunner(const sim::TaskSpec& task, const kinematics::Chain& chain,
+                std::vector<sim::Demonstration> demos, const sim::ModelPtr& model);
+  ~EpisodeRunner();
+
+  /// Plans the task at `target`. `segment_goals` (one per segment, optional) replaces the
+  /// segments' nominal end positions, e.g. with measured ones; `segment_starts` (optional)
+  /// starts each segment there instead of where the previous planned segment ended.
+  TaskPlan plan(const MethodSpec& spec, const Eigen::Vector3d& target,
+                const std::vector<Eigen::Vector3d>& segment_goals = {},
+                const std::vector<Eigen::Vector3d>& segment_starts = {});
+
+  /// Plans, maps onto the robot, executes and judges the episode at grid target `target_id`.
+  EpisodeResult run(const MethodSpec& spec, int target_id);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// NPE (Eq. 9, mean over segments, each plan segment resampled onto the recording's), HLI
+/// (Eq. 10) and the key-pose errors of `plan` against the recording `demo`, into `r`.
+void measure(const sim::TaskSpec& task, const TaskPlan& plan, const sim::Demonstration& demo, EpisodeResult& r);
+
+/// One-line summary, and a readable multi-line table of every metric.
+std::string format_result_table(const EpisodeResult& r);
+/// The result as JSON text (every field of episodes.csv, plus warnings and collisions).
+std::string format_result_json(const EpisodeResult& r);
+
+}  // namespace furrow::episode

@@ -1,0 +1,109 @@
+// `furrow plan` and `furrow episode`: one method, one target, through the whole pipeline.
+#include <cstdio>
+#include <filesystem>
+
+#include "furrow/experiments/cli.h"
+#include "furrow/experiments/csv.h"
+#include "furrow/experiments/demos.h"
+#include "furrow/experiments/episode.h"
+#include "furrow/experiments/task_yaml.h"
+#include "furrow/planner/error.h"
+#include "furrow/sim/model.h"
+
+namespace furrow::cli {
+namespace {
+
+struct EpisodeOptions {
+  std::string task, method = "proposed-2", demos, out;
+  int target_id = -1;
+  std::vector<double> target;
+  int db_size = 0;
+  bool guard = false, json = false;
+};
+
+episode::MethodSpec method_spec(const EpisodeOptions& o) {
+  episode::MethodSpec spec;
+  spec.method = o.method;
+  spec.db_size = o.db_size;
+  if (spec.db_size == 0 && o.method == "conventional-db") spec.db_size = 9;
+  if (spec.db_size == 0 && o.method == "interp-n") spec.db_size = 4;
+  spec.workspace_guard = o.guard;
+  return spec;
+}
+
+/// The task's runner: demonstrations from --demos, or recorded now with the default seed.
+std::unique_ptr<episode::EpisodeRunner> make_runner(const EpisodeOptions& o, sim::TaskSpec& task,
+                                                    sim::ModelPtr& model) {
+  task = io::load_task_by_name(o.task);
+  const kinematics::Chain chain = io::load_tiago_chain();
+  std::vector<sim::Demonstration> demos =
+      o.demos.empty() ? io::record_task_demos(task, chain, io::kDefaultDemoSeed) : io::read_demos(o.demos, task);
+  model = sim::load_model(task.scene);
+  return std::make_unique<episode::EpisodeRunner>(task, chain, std::move(demos), model);
+}
+
+void add_common(CLI::App* cmd, EpisodeOptions& o) {
+  cmd->add_option("--task", o.task, "digging | seeding | irrigation | harvesting, or a task YAML")->required();
+  cmd->add_option("--method", o.method, "conventional-1 | conventional-db | proposed-2 | pastor2009-1 | interp-n")
+      ->capture_default_str();
+  cmd->add_option("--demos", o.demos, "Demonstrations written by `furrow demos` (default: record them now)");
+  cmd->add_option("--db-size", o.db_size, "conventional-db: demos in the database (default 9); interp-n: 4 or 9");
+  cmd->add_flag("--workspace-guard", o.guard, "Clamp the plan into the task's workspace box");
+}
+
+}  // namespace
+
+void add_episode_commands(CLI::App& app) {
+  auto po = std::make_shared<EpisodeOptions>();
+  CLI::App* plan = app.add_subcommand("plan", "Plan a task for a target with one method, to CSV");
+  add_common(plan, *po);
+  plan->add_option("--target-id", po->target_id, "Grid target id");
+  plan->add_option("--target", po->target, "Target X Y Z [m] (instead of --target-id)")->expected(3);
+  plan->add_option("--out", po->out, "Plan CSV (t,x,y,z,qw,qx,qy,qz, then the segment index)")->required();
+  plan->callback([po] {
+    sim::TaskSpec task;
+    sim::ModelPtr model;
+    auto runner = make_runner(*po, task, model);
+    if ((po->target_id >= 0) == !po->target.empty()) throw Error("plan: give either --target-id or --target X Y Z");
+    Eigen::Vector3d target;
+    if (po->target_id >= 0) {
+      if (po->target_id >= task.n_targets()) {
+        throw Error("--target-id " + std::to_string(po->target_id) + " outside 0.." + std::to_string(task.n_targets() - 1));
+      }
+      target = task.target(po->target_id);
+    } else {
+      target = Eigen::Vector3d(po->target[0], po->target[1], po->target[2]);
+      if (!target.allFinite()) throw Error("--target: expected three finite numbers");
+    }
+    const episode::TaskPlan p = runner->plan(method_spec(*po), target);
+    if (!p.degenerate.empty()) throw Error("plan: " + p.degenerate);
+    Trajectory out = p.tool;
+    out.names.push_back("segment");
+    out.values.conservativeResize(Eigen::NoChange, out.values.cols() + 1);
+    for (int k = 0, s = 0; k < out.n_samples(); ++k) {
+      while (k > p.segment_end[s]) ++s;
+      out.values(k, out.values.cols() - 1) = s;
+    }
+    io::write_trajectory_csv(po->out, out);
+    for (const std::string& w : p.warnings) warn(w);
+    std::printf("%s plan of %s at (%.3f, %.3f, %.3f): %d samples, %s; wrote %s\n",
+                method_spec(*po).label().c_str(), task.name.c_str(), target.x(), target.y(), target.z(),
+                out.n_samples(), p.paper_success ? "inside the workspace box" : "LEAVES the workspace box",
+                po->out.c_str());
+  });
+
+  auto eo = std::make_shared<EpisodeOptions>();
+  CLI::App* ep = app.add_subcommand("episode", "Run one episode (plan, IK, MuJoCo) and judge it");
+  add_common(ep, *eo);
+  ep->add_option("--target-id", eo->target_id, "Grid target id")->required();
+  ep->add_flag("--json", eo->json, "Print the result as JSON");
+  ep->callback([eo] {
+    sim::TaskSpec task;
+    sim::ModelPtr model;
+    auto runner = make_runner(*eo, task, model);
+    const episode::EpisodeResult r = runner->run(method_spec(*eo), eo->target_id);
+    std::printf("%s\n", (eo->json ? episode::format_result_json(r) : episode::format_result_table(r)).c_str());
+  });
+}
+
+}  // namespace furrow::cli

@@ -1,0 +1,121 @@
+#pragma once
+/// \file executor.h
+/// Runs a joint-space plan on the MuJoCo Tiago in a task scene and says honestly what happened:
+/// tracking, unintended contacts, instability, and whether the task's goal was met.
+///
+/// One model is shared read-only by every worker; each worker owns an Executor (its mjData and
+/// the per-episode state of the held objects). Held objects (trowel, seed, watering can, fruit)
+/// are carried by per-episode state, never by editing the shared mjModel.
+///
+/// What run() does (details and reasons in sim/src/executor.cc and sim/src/held_objects.h):
+///  - Reset: the scene's 'home' keyframe every episode, then the per-episode placement (the
+///    harvesting fruit at the target, held there by a virtual stem; the seed in its tray; the
+///    hole / seed row is the target itself). The task object is the free object nearest to
+///    the target (the only one, except on harvesting_plant.xml).
+///  - Interpolation: the plan's q is interpolated to the 2 ms physics step by a cubic Hermite
+///    spline whose knot velocities are central differences (Catmull-Rom; one-sided at the
+///    ends); the feedforward acceleration is the linear interpolation of the knot accelerations
+///    (central differences of the knot velocities: a 5-point stencil, 4x less encoder noise
+///    than the spline's own second derivative).
+///  - Control: ctrl = q_des(t) for the torso and arm servos, and on the robot dofs
+///    qfrc_applied = qfrc_bias + (kv + damping) qd_des + M(q) qdd_des (gravity/Coriolis
+///    compensation, the servo's and the joint's velocity lag, and the inertial load).
+///    Fingers (servo targets): pre-shaped to the task object (kFingerClearance), closed on the
+///    object at a grasp event (its half-width less kFingerSqueeze), opened again at release,
+///    and back to their home width (0.02 m) in a last segment that ends at home (the tucked
+///    arm puts the gripper beside the torso).
+///  - Held objects: kinematic attachment to the grasp site from the grasp event to the release
+///    event, only if the object's grasp point lies within kCaptureRadius of the finger pads.
+///  - Stepping: step_checked() every step; any MuJoCo warning (or a MuJoCo error) stops the
+///    episode with unstable = true. A non-finite plan value is unstable before any step.
+///  - Collisions: robot vs scene and robot vs robot contacts deeper than kContactDepthTol; the
+///    hand (gripper_link and fingers) against the task object or a held object, and held or
+///    free objects against the scene, are not collisions.
+///  - After the plan's last sample the servos hold it for kSettleTime so that released objects
+///    come to rest before the goal is evaluated.
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "furrow/planner/trajectory.h"
+#include "furrow/sim/demonstrator.h"
+#include "furrow/sim/engine.h"
+#include "furrow/sim/task.h"
+
+namespace furrow::sim {
+
+/// A plan in joint space at a uniform rate, ready to execute.
+struct JointPlan {
+  Eigen::VectorXd t;                 ///< sample times (n) [s], uniform, t(0) = 0
+  Eigen::MatrixXd q;                 ///< (n x 8) torso_lift_joint, arm_1..arm_7 [m, rad]
+  Eigen::MatrixXd tool;              ///< (n x 3) planned gripper_grasping_frame position [m]
+  std::vector<DemoEvent> events;     ///< grasp / release / detach, at sample indices
+  std::vector<int> segment_end;      ///< last sample of each segment
+};
+
+/// Empty-handed, the fingers are pre-shaped to the task object: its grip half-width plus this
+/// clearance per finger [m] (joint range 0 .. 0.045: a fruit, r 0.035, opens them fully; the
+/// seed, r 0.008, to 0.018 so that the fingers clear the tray's rim).
+inline constexpr double kFingerClearance = 0.01;
+/// How far the closed fingers squeeze into the object's width [m] (finger kp 1000 N/m: 1 N).
+inline constexpr double kFingerSqueeze = 0.001;
+/// An object is grasped only if its grasp point lies within this distance of the finger pads'
+/// axis (from 0.01 m behind to 0.10 m beyond the grasp frame along its x axis) [m].
+inline constexpr double kCaptureRadius = 0.03;
+/// Penetration beyond which a contact counts as a collision [m]: 0.1 mm, above grazing
+/// contacts. Not 1 mm: MuJoCo's soft contacts against 100-1000 N m/rad servos stay below
+/// 1 mm of penetration even when they push the hand 6-12 mm off its path (measured: the
+/// seeding demo's fold to home touches torso_lift_core at 0.5 mm and deflects the grasp site
+/// by 12 mm). The robot never rests on the scene, so no legitimate contact is this deep.
+inline constexpr double kContactDepthTol = 1e-4;
+/// Time the last plan sample is held after the plan's end [s].
+inline constexpr double kSettleTime = 0.5;
+
+/// A demonstration's joint recording as a plan (q from `joints`, tool positions from `tool`,
+/// events and segment ends as recorded). \throws furrow::Error if a chain joint column is
+/// missing or the two trajectories differ in length.
+JointPlan plan_from_demonstration(const Demonstration& demo);
+
+/// An unintended contact (robot against the scene or itself).
+struct ContactEvent {
+  double t = 0.0;       ///< simulation time of the first step it was seen [s]
+  std::string geom1;    ///< robot geom
+  std::string geom2;    ///< the other geom
+  double depth = 0.0;   ///< largest penetration seen [m] (positive)
+};
+
+/// What an execution did.
+struct ExecutionResult {
+  bool unstable = false;          ///< MuJoCo raised a warning (or NaN): the run stopped there
+  std::string unstable_message;   ///< e.g. "mjWARN_BADQACC at t = 3.2 s"
+  double max_tracking_error = 0;  ///< max |grasp site - planned tool position| over the run [m]
+  std::vector<ContactEvent> collisions;  ///< unintended contacts, first occurrence per geom pair
+  bool goal_met = false;          ///< the task's goal (see goal_detail)
+  bool detached = false;          ///< harvesting: the task's fruit came off its stem
+  Eigen::Vector3d object_final = Eigen::Vector3d::Zero();  ///< task object's final position [m]
+  std::string goal_detail;        ///< what was measured, e.g. "seed 0.004 m from the hole"
+  Trajectory executed_tool;       ///< t,x,y,z,qw,qx,qy,qz of the grasp site at the plan's rate
+  int n_steps = 0;                ///< mj_step calls
+  double physics_ms = 0.0;        ///< wall time inside mj_step [ms]
+  double total_ms = 0.0;          ///< wall time of run() [ms]
+};
+
+/// Executes plans of one task. Not thread-safe: one per worker.
+class Executor {
+ public:
+  /// `model` is the task's scene (task.scene), loaded once and shared.
+  Executor(const TaskSpec& task, const ModelPtr& model);
+  ~Executor();
+
+  /// Runs `plan` for the episode at `target` [m] (which places the task's objects: the hole,
+  /// the seed row, the fruit). Deterministic: the same plan and target give the same bytes.
+  ExecutionResult run(const JointPlan& plan, const Eigen::Vector3d& target);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace furrow::sim

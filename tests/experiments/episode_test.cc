@@ -1,0 +1,194 @@
+// Task-level planning and episodes: identities at the demonstrations, two code paths that must
+// agree, the classic amplification, the failure reasons, determinism and the CLI.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "furrow/experiments/demos.h"
+#include "furrow/experiments/episode.h"
+#include "furrow/experiments/task_yaml.h"
+#include "furrow/sim/model.h"
+#include "test_util.h"
+
+namespace furrow::episode {
+namespace {
+
+using testing::run_furrow;
+
+constexpr double kOwnDemoNpe = 0.01;     // issue: a method at its own demo's target
+constexpr double kSamePlanTol = 1e-9;    // two code paths giving the same weights [m]
+
+struct Fixture {
+  sim::TaskSpec task;
+  kinematics::Chain chain;
+  std::vector<sim::Demonstration> demos;
+  sim::ModelPtr model;
+  std::unique_ptr<EpisodeRunner> runner;
+};
+
+Fixture& fixture(const std::string& name) {
+  static std::map<std::string, std::unique_ptr<Fixture>> fixtures;
+  auto& f = fixtures[name];
+  if (!f) {
+    sim::TaskSpec task = io::load_task_by_name(name);
+    kinematics::Chain chain = io::load_tiago_chain();
+    std::vector<sim::Demonstration> demos = io::record_task_demos(task, chain, io::kDefaultDemoSeed);
+    f.reset(new Fixture{task, chain, demos, sim::load_model(task.scene), nullptr});
+    // the runner keeps a reference to the model: build it where the model stays
+    f->runner = std::make_unique<EpisodeRunner>(f->task, f->chain, f->demos, f->model);
+  }
+  return *f;
+}
+
+/// Where the demonstration at `id` actually ended (and started) each segment.
+std::vector<Eigen::Vector3d> realised_goals(const sim::Demonstration& d) {
+  std::vector<Eigen::Vector3d> goals;
+  for (int e : d.segment_end) goals.push_back(d.tool.values.row(e).head<3>().transpose());
+  return goals;
+}
+std::vector<Eigen::Vector3d> realised_starts(const sim::Demonstration& d) {
+  std::vector<Eigen::Vector3d> starts{d.tool.values.row(0).head<3>().transpose()};
+  for (size_t s = 0; s + 1 < d.segment_end.size(); ++s) starts.push_back(d.tool.values.row(d.segment_end[s]).head<3>().transpose());
+  return starts;
+}
+
+MethodSpec spec(const std::string& method, int db_size = 0) {
+  MethodSpec s;
+  s.method = method;
+  s.db_size = db_size;
+  return s;
+}
+
+// Segment by segment from where the demo really started and ended each segment: what remains is
+// the method's own reproduction error. (Chained from the nominal goals, the conventional scaling
+// also amplifies the few millimetres by which a segment's DMP ends short of its goal, wherever
+// the demo moved a DoF by little: harvesting's detach pull moves x by 2 cm.)
+TEST(Episode, EachMethodAtItsOwnDemosTargetReproducesThatDemo) {
+  struct Case {
+    MethodSpec spec;
+    int target;
+  };
+  for (const std::string task : {"digging", "seeding", "irrigation", "harvesting"}) {
+    Fixture& f = fixture(task);
+    const std::vector<Case> cases = {{spec("conventional-1"), f.task.middle_target},
+                                     {spec("pastor2009-1"), f.task.middle_target},
+                                     {spec("proposed-2"), f.task.boundary_targets[0]},
+                                     {spec("proposed-2"), f.task.boundary_targets[1]},
+                                     {spec("conventional-db", 9), 0},
+                                     {spec("interp-n", 9), 14}};
+    for (const Case& c : cases) {
+      const sim::Demonstration& d = f.demos[c.target];
+      const TaskPlan p = f.runner->plan(c.spec, d.target, realised_goals(d), realised_starts(d));
+      ASSERT_TRUE(p.degenerate.empty()) << p.degenerate;
+      EpisodeResult r;
+      measure(f.task, p, d, r);
+      EXPECT_LT(r.npe, kOwnDemoNpe) << task << " " << c.spec.label() << " at " << c.target;
+    }
+  }
+}
+
+TEST(Episode, Proposed2AtABoundaryTargetIsInterpN4AtThatCorner) {
+  Fixture& f = fixture("seeding");
+  for (int id : {f.task.boundary_targets[0], f.task.boundary_targets[1]}) {
+    const std::vector<Eigen::Vector3d> goals = realised_goals(f.demos[id]);
+    const TaskPlan a = f.runner->plan(spec("proposed-2"), f.task.target(id), goals);
+    const TaskPlan b = f.runner->plan(spec("interp-n", 4), f.task.target(id), goals);
+    ASSERT_EQ(a.tool.n_samples(), b.tool.n_samples());
+    EXPECT_LT((a.tool.values - b.tool.values).cwiseAbs().maxCoeff(), kSamePlanTol) << id;
+  }
+}
+
+TEST(Episode, ConventionalAmplifiesTheSeedingOvershootFarFromTheMiddleTarget) {
+  // seeding's x goes out to the hole and back; at the bed's far edge (x 0.80, beyond the grid)
+  // the (g - y0) scaling stretches that overshoot past the workspace box, as in the paper's
+  // Figs. 2 and 11, while the methods without it stay inside
+  Fixture& f = fixture("seeding");
+  const Eigen::Vector3d far(0.80, -0.30, 0.50);
+  const auto overshoot = [](const TaskPlan& p) {
+    const int a = p.segment_end[0], b = p.segment_end[1];
+    return p.tool.values.col(0).segment(a, b - a + 1).maxCoeff() - p.tool.values(b, 0);
+  };
+  const sim::Demonstration& middle = f.demos[f.task.middle_target];
+  const int a = middle.segment_end[0], b = middle.segment_end[1];
+  const double demo_overshoot = middle.tool.values.col(0).segment(a, b - a + 1).maxCoeff() - middle.tool.values(b, 0);
+  const TaskPlan conventional = f.runner->plan(spec("conventional-1"), far);
+  EXPECT_GT(overshoot(conventional), 1.5 * demo_overshoot);
+  EXPECT_FALSE(conventional.paper_success);
+  EXPECT_GT(conventional.max_workspace_violation, 0.0);
+  for (const std::string m : {"proposed-2", "pastor2009-1"}) {
+    const TaskPlan p = f.runner->plan(spec(m), far);
+    EXPECT_TRUE(p.paper_success) << m;
+    EXPECT_LT(overshoot(p), overshoot(conventional)) << m;
+  }
+  // the guard clamps the plan into the box
+  MethodSpec guarded = spec("conventional-1");
+  guarded.workspace_guard = true;
+  const TaskPlan g = f.runner->plan(guarded, far);
+  for (int k = 0; k < g.tool.n_samples(); ++k) {
+    ASSERT_EQ(f.task.workspace.violation(g.tool.values.row(k).head<3>().transpose()), 0.0);
+  }
+}
+
+TEST(Episode, ADemoDofWithGoalEqualToStartIsDegenerateForConventional) {
+  Fixture& f = fixture("seeding");
+  std::vector<sim::Demonstration> demos = f.demos;
+  sim::Demonstration& d = demos[f.task.middle_target];
+  d.tool.values(d.segment_end[1], 1) = d.tool.values(d.segment_end[0], 1);  // y ends where it began
+  EpisodeRunner runner(f.task, f.chain, demos, f.model);
+  const EpisodeResult r = runner.run(spec("conventional-1"), 3);
+  EXPECT_EQ(r.reason, "degenerate");
+  EXPECT_NE(r.detail.find("DoF 'y'"), std::string::npos) << r.detail;
+  EXPECT_NE(runner.run(spec("pastor2009-1"), 3).reason, "degenerate");
+}
+
+TEST(Episode, WorkspaceAndIkFailuresAreReported) {
+  Fixture& f = fixture("seeding");
+  std::vector<sim::Demonstration> demos = f.demos;
+  // the same grid, shifted 0.6 m away: planned inside nothing the arm can reach
+  sim::TaskSpec far = f.task;
+  far.grid_origin.x() += 0.6;
+  far.workspace.max.x() += 0.6;
+  for (sim::Demonstration& d : demos) d.target.x() += 0.6;
+  EpisodeRunner runner(far, f.chain, demos, f.model);
+  const EpisodeResult r = runner.run(spec("proposed-2"), 12);
+  EXPECT_TRUE(r.reason == "ik" || r.reason == "joint-limit") << r.reason << ": " << r.detail;
+  EXPECT_NE(r.detail.find("sample"), std::string::npos) << r.detail;
+  const EpisodeResult w = f.runner->run(spec("conventional-db", 1), 24);
+  EXPECT_EQ(w.paper_success, w.max_workspace_violation == 0.0);
+  if (!w.paper_success) {
+    EXPECT_EQ(w.reason, "workspace");
+  }
+}
+
+TEST(Episode, TheSameEpisodeTwiceGivesTheSameResult) {
+  Fixture& f = fixture("irrigation");
+  const auto without_times = [](const EpisodeResult& r) {
+    nlohmann::json j = nlohmann::json::parse(format_result_json(r));
+    j.erase("time_ms");
+    return j.dump();
+  };
+  const EpisodeResult a = f.runner->run(spec("proposed-2"), 7);
+  const EpisodeResult b = f.runner->run(spec("proposed-2"), 7);
+  EXPECT_EQ(without_times(a), without_times(b));
+  ASSERT_EQ(a.execution.executed_tool.values.size(), b.execution.executed_tool.values.size());
+  EXPECT_EQ(a.execution.executed_tool.values, b.execution.executed_tool.values);
+}
+
+TEST(EpisodeCli, RunsAnEpisodeAsTableAndJsonAndRejectsBadInput) {
+  const auto table = run_furrow("episode --task seeding --method conventional-1 --target-id 0");
+  EXPECT_EQ(table.exit_code, 0) << table.output;
+  EXPECT_NE(table.output.find("NPE (Eq. 9)"), std::string::npos) << table.output;
+  const auto json = run_furrow("episode --task seeding --method proposed-2 --target-id 0 --json");
+  ASSERT_EQ(json.exit_code, 0) << json.output;
+  const nlohmann::json j = nlohmann::json::parse(json.output);
+  EXPECT_EQ(j.at("method"), "proposed-2");
+  EXPECT_TRUE(j.contains("reason") && j.contains("npe") && j.contains("paper_success"));
+  EXPECT_EQ(run_furrow("episode --task seeding --method nearest --target-id 0").exit_code, 2);
+  EXPECT_EQ(run_furrow("episode --task seeding --method proposed-2 --target-id 25").exit_code, 2);
+  EXPECT_EQ(run_furrow("episode --task seeding --method conventional-db --db-size 30 --target-id 0").exit_code, 2);
+  EXPECT_EQ(run_furrow("episode --task weeding --method proposed-2 --target-id 0").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace furrow::episode
