@@ -154,11 +154,28 @@ TEST(Episode, WorkspaceAndIkFailuresAreReported) {
   const EpisodeResult r = runner.run(spec("proposed-2"), 12);
   EXPECT_TRUE(r.reason == "ik" || r.reason == "joint-limit") << r.reason << ": " << r.detail;
   EXPECT_NE(r.detail.find("sample"), std::string::npos) << r.detail;
-  const EpisodeResult w = f.runner->run(spec("conventional-db", 1), 24);
-  EXPECT_EQ(w.paper_success, w.max_workspace_violation == 0.0);
-  if (!w.paper_success) {
-    EXPECT_EQ(w.reason, "workspace");
-  }
+  // a workspace box that ends 10 cm short of the far row: the plan leaves it
+  sim::TaskSpec small_box = f.task;
+  small_box.workspace.max.x() = f.task.target(24).x() - 0.10;
+  EpisodeRunner boxed(small_box, f.chain, f.demos, f.model);
+  const EpisodeResult w = boxed.run(spec("proposed-2"), 24);
+  EXPECT_EQ(w.reason, "workspace");
+  EXPECT_FALSE(w.paper_success);
+  EXPECT_GT(w.max_workspace_violation, 0.05);
+  // with the guard the same episode is planned inside the box and goes on to execution
+  MethodSpec guarded = spec("proposed-2");
+  guarded.workspace_guard = true;
+  EXPECT_NE(boxed.run(guarded, 24).reason, "workspace");
+}
+
+TEST(Episode, APlanTheServosCannotFollowIsATrackingFailure) {
+  Fixture& f = fixture("seeding");
+  sim::JointPlan plan = sim::plan_from_demonstration(f.demos[12]);
+  const int half = static_cast<int>(plan.q.rows()) / 2;
+  plan.q.block(half, 2, plan.q.rows() - half, 1).array() += 0.5;  // arm_2 jumps half a radian
+  sim::Executor executor(f.task, f.model);
+  const sim::ExecutionResult r = executor.run(plan, f.demos[12].target);
+  EXPECT_GT(r.max_tracking_error, 0.02);  // the episode's tracking threshold
 }
 
 TEST(Episode, TheSameEpisodeTwiceGivesTheSameResult) {
