@@ -19,9 +19,6 @@ constexpr int kArcSamples = 64;
 /// IK success bounds for a recorded sample: a person's hand is not placed more precisely.
 constexpr double kIkPositionTol = 1e-4;     // [m]
 constexpr double kIkOrientationTol = 1e-3;  // [rad]
-/// Length charged per radian of joint travel in a joint-space move [m/rad]: about the lever of
-/// Tiago's forearm, so a reconfiguration takes as long as moving the hand that far.
-constexpr double kReconfigurationLength = 0.3;
 /// Seeds tried, and the generator's seed, when unfolding the arm to a segment's first via point.
 constexpr int kUnfoldAttempts = 32;
 constexpr std::uint64_t kUnfoldSeed = 0x5eed;

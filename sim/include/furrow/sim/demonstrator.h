@@ -5,24 +5,28 @@
 ///
 /// Model, per segment of the task (parameters in the task YAML, with their reasons):
 ///   1. Hand path. The tool-frame path is a C2 cubic spline through the segment's start, its via
-///      points and its end. Transfers (`lift: true`) arc over the scene: two knots at a quarter
-///      and three quarters of the way, clearance + clearance_per_m * (horizontal distance) above
-///      the lower end point (and no lower than the higher one), so longer transports lift
-///      higher. The tool's
-///      yaw turns toward the point it is heading for (tool_orientation below); scoop depth and
-///      can tilt are constants of the task's poses.
-///   2. Timing. The hand moves along the path, in sub-movements that end at the knots marked
-///      `stop` (where a person pauses: over the hole, before the scoop), each with a minimum-jerk profile in path length
-///      (Flash & Hogan 1985) in the spline parameter, over a duration from Fitts' law in its Shannon form
-///      (MacKenzie 1992): T = a + b log2(1 + D / W), D the path length [m] (a rotation counts
-///      kRotationLength metres per radian).
+///      points and its end, in its chord-length parameter. Transfers (`lift: true`) arc over the
+///      scene: two knots at a quarter and three quarters of the way, clearance +
+///      clearance_per_m * (horizontal distance) above the lower end point (and no lower than the
+///      higher one), so longer transports lift higher. The tool's yaw turns toward the point it
+///      heads for (tool_orientation below); scoop depth and can tilt are constants of the poses.
+///      The tucked arm unfolds from home to the first knot in joint space, and folds back the
+///      same way (through the configuration it unfolded into); knots marked `joint_space` (a
+///      change of grip) are also reached in joint space, each in the nearest configuration.
+///   2. Timing. Sub-movements end at the knots marked `stop` (where a person pauses: over the
+///      hole, before the scoop). Each follows a minimum-jerk profile (Flash & Hogan 1985) over a
+///      duration from Fitts' law in its Shannon form (MacKenzie 1992): T = a + b log2(1 + D / W),
+///      D the path length [m] (a rotation counts kRotationLength metres per radian, a joint-space
+///      reconfiguration kReconfigurationLength per radian of joint travel).
 ///   3. Variation. Seeded person-to-person variation: every via point and end point is jittered
 ///      by an isotropic Gaussian (SD via_jitter_m) and every duration scaled by 1 + N(0, SD
 ///      duration_jitter), both clipped at 3 SD.
-///   4. Recording. The path is mapped onto the robot by warm-started trajectory IK (torso and
-///      7 arm joints, position and orientation, inside the joint limits), sampled at rate_hz,
-///      with Gaussian encoder noise; the Cartesian demo is the FK of the noisy joints, as the
-///      paper's pipeline does (Fig. 1).
+///   4. Recording. The path is mapped onto the robot by warm-started IK (torso and 7 arm joints,
+///      position and orientation, inside the joint limits, the null space leaning toward a working
+///      posture for the target), sampled at rate_hz, with Gaussian encoder noise; the Cartesian
+///      demo is the FK of the noisy joints, as the paper's pipeline does (Fig. 1). Knots are
+///      reached to 0.1 mm; between them the wrist may give up to 0.5 rad and the hand may be held
+///      off the path by up to 2 cm by a joint limit, as a person pushing an arm against its stop.
 ///   5. Checks. A transfer with a single knot that the arm cannot follow within its joint limits
 ///      is moved in joint space instead and counted (Demonstration::joint_space_fallbacks, printed
 ///      by `furrow demos`); any other unreachable sample, or a tool position outside the task's
@@ -46,6 +50,10 @@ namespace furrow::sim {
 /// Length charged per radian of tool rotation in path lengths and Fitts' D [m/rad]: a wrist
 /// turn of 1 rad takes about as long as moving the hand 10 cm.
 inline constexpr double kRotationLength = 0.1;
+
+/// Length charged per radian of joint travel in a joint-space move [m/rad]: about the lever of
+/// Tiago's forearm, so a reconfiguration takes as long as moving the hand that far.
+inline constexpr double kReconfigurationLength = 0.3;
 
 /// Home posture of the recorded chain (torso, arm_1..7) [m, rad]: PAL's home.
 Eigen::VectorXd chain_home();
