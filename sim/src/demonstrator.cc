@@ -8,6 +8,7 @@
 #include "furrow/kinematics/ik.h"
 #include "furrow/planner/error.h"
 #include "furrow/planner/quaternion.h"
+#include "furrow/planner/random.h"
 
 namespace furrow::sim {
 namespace {
@@ -34,27 +35,11 @@ std::string num(double v) {
   return buf;
 }
 
-/// SplitMix64 (Steele et al. 2014) with Box-Muller normals: the same numbers everywhere.
-class Rng {
+/// The demonstrator's generator: uniform draws in (0, 1), so Box-Muller never takes log(0).
+class Rng : public SplitMix64 {
  public:
-  explicit Rng(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  /// Uniform in (0, 1).
-  double uniform() { return (static_cast<double>(next() >> 11) + 0.5) * 0x1.0p-53; }
-  double normal() {
-    const double u1 = uniform(), u2 = uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
-  }
-  /// N(0, sd^2) clipped at 3 sd.
-  double clipped_normal(double sd) { return sd * std::clamp(normal(), -3.0, 3.0); }
-
- private:
-  std::uint64_t state_;
+  using SplitMix64::SplitMix64;
+  double uniform() { return uniform_open(); }
 };
 
 /// Seed of one demonstration: the demonstrator seed, the task and the target, mixed.

@@ -1,5 +1,7 @@
 #include "furrow/kinematics/ik.h"
 
+#include "furrow/planner/random.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -18,27 +20,9 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kMaxLineSearch = 8;       // step halvings before an attempt counts as stalled
 constexpr double kSlowProgress = 1e-3;  // relative cost decrease that counts as "slow" [-]
 constexpr int kMaxSlowIterations = 8;   // slow iterations in a row before a restart
-constexpr double kPostureShare = 0.25;
-constexpr int kPostureRepairIterations =
-    3;  // task iterations after the final posture pull  // share of the task decrease the posture
-        // pull may undo [-]
+constexpr double kPostureShare = 0.25;      // share of the task decrease the posture pull may undo [-]
+constexpr int kPostureRepairIterations = 3;  // task iterations after the final posture pull
 constexpr double kRotationCheckTol = 1e-6;  // |R^T R - I|_max accepted for a target rotation
-
-// splitmix64 (Steele, Lea & Flood 2014): portable, so restarts are the same on every platform
-class SplitMix64 {
- public:
-  explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
-
- private:
-  std::uint64_t state_;
-};
 
 // shortest text that reads back as v (e.g. "0.1", "nan", "-inf")
 std::string fmt(double v) {
