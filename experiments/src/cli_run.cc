@@ -1,5 +1,5 @@
-// `furrow run`: the main job. Until the experiment suite exists (the task, demonstrator and
-// execution issues), it runs a small, clearly labelled DMP demonstration instead.
+// `furrow run`: the main job. Until the experiment suite exists, it runs a small, clearly
+// labelled DMP demonstration instead.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -36,8 +36,10 @@ Trajectory synthetic_demo(const Eigen::Vector3d& start, const Eigen::Vector3d& g
 }
 
 void run_dmp_demo(const std::string& out_dir) {
-  std::printf("furrow run: the experiment suite (tasks, demonstrator, MuJoCo execution) is not "
-              "built yet.\nRunning a small DMP demonstration on synthetic data instead.\n\n");
+  std::printf("furrow run: the experiment suite (sessions 1-3, report, plots) is not built yet.\n"
+              "Running a small DMP demonstration on synthetic data instead. Single episodes on\n"
+              "the simulated Tiago work: ./furrow episode --task seeding --method proposed-2 "
+              "--target-id 0\n\n");
   std::filesystem::create_directories(out_dir);
   const Eigen::Vector3d start(0.4, -0.2, 0.9);
   const Eigen::Vector3d lower(0.5, -0.5, 0.5), middle(0.6, -0.3, 0.5), upper(0.7, -0.1, 0.5);
