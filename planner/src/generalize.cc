@@ -106,16 +106,23 @@ Eigen::Quaterniond interpolate(const Eigen::Quaterniond& q0, const Eigen::Quater
   return quat::exp(0.5 * lambda * quat::rotation_between(q0, q2)) * q0;
 }
 
-class Conventional1 : public Method {
+/// conventional-1 and pastor2009-1: one demonstration, retargeted; they differ only in the
+/// formulation its DMP is fitted with (dmp.h).
+class SingleDemo : public Method {
  public:
-  std::string id() const override { return "conventional-1"; }
-  dmp::Formulation formulation() const override { return dmp::Formulation::kIjspeert; }
+  SingleDemo(std::string id, dmp::Formulation formulation) : id_(std::move(id)), formulation_(formulation) {}
+  std::string id() const override { return id_; }
+  dmp::Formulation formulation() const override { return formulation_; }
   int examples_required() const override { return 1; }
   Generalization generalize(const std::vector<Example>& examples,
                             const Query& query) const override {
     check_inputs(*this, examples, query);
     return retarget(examples, 0, query);
   }
+
+ private:
+  std::string id_;
+  dmp::Formulation formulation_;
 };
 
 /// Look-up rule (the exact rule of the paper's ref. [27] is unverified): the example whose
@@ -136,18 +143,6 @@ class ConventionalDb : public Method {
       }
     }
     return retarget(examples, best, query);
-  }
-};
-
-class Pastor2009 : public Method {
- public:
-  std::string id() const override { return "pastor2009-1"; }
-  dmp::Formulation formulation() const override { return dmp::Formulation::kPastor2009; }
-  int examples_required() const override { return 1; }
-  Generalization generalize(const std::vector<Example>& examples,
-                            const Query& query) const override {
-    check_inputs(*this, examples, query);
-    return retarget(examples, 0, query);
   }
 };
 
@@ -330,10 +325,10 @@ std::vector<std::string> method_ids() {
 }
 
 std::unique_ptr<Method> make_method(const std::string& id) {
-  if (id == "conventional-1") return std::make_unique<Conventional1>();
+  if (id == "conventional-1") return std::make_unique<SingleDemo>(id, dmp::Formulation::kIjspeert);
   if (id == "conventional-db") return std::make_unique<ConventionalDb>();
   if (id == "proposed-2") return std::make_unique<Proposed2>();
-  if (id == "pastor2009-1") return std::make_unique<Pastor2009>();
+  if (id == "pastor2009-1") return std::make_unique<SingleDemo>(id, dmp::Formulation::kPastor2009);
   if (id == "interp-n") return std::make_unique<InterpN>();
   std::string valid;
   for (const std::string& m : method_ids()) valid += (valid.empty() ? "" : ", ") + m;

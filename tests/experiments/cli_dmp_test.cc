@@ -123,22 +123,23 @@ TEST(DmpCliBadInput, RaggedRow) {
                    {"ragged.csv: line 5", "expected 4 cells, got 5"});
 }
 
-TEST(DmpCliBadInput, NonNumericCell) {
-  const ScratchDir dir;
+/// The spreadsheet demo with the x cell of line 6 (t = 0.20) replaced by `cell`.
+std::string csv_with_x_cell(const std::string& cell) {
   std::string text = spreadsheet_csv();
   const size_t row = text.find("\r\n0.20,") + 7;
-  text.replace(row, text.find(',', row) - row, "abc");
-  const std::string demo = dir.write("cell.csv", text);
+  return text.replace(row, text.find(',', row) - row, cell);
+}
+
+TEST(DmpCliBadInput, NonNumericCell) {
+  const ScratchDir dir;
+  const std::string demo = dir.write("cell.csv", csv_with_x_cell("abc"));
   expect_bad_input("dmp fit " + demo + " --out " + dir.file("m.json"), dir.file("m.json"),
                    {"cell.csv: line 6", "column 'x'", "expected a number, got 'abc'"});
 }
 
 TEST(DmpCliBadInput, NaNCell) {
   const ScratchDir dir;
-  std::string text = spreadsheet_csv();
-  const size_t row = text.find("\r\n0.20,") + 7;
-  text.replace(row, text.find(',', row) - row, "nan");
-  const std::string demo = dir.write("nan.csv", text);
+  const std::string demo = dir.write("nan.csv", csv_with_x_cell("nan"));
   expect_bad_input("dmp fit " + demo + " --out " + dir.file("m.json"), dir.file("m.json"),
                    {"nan.csv: line 6", "column 'x'", "nan"});
 }
