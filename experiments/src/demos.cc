@@ -95,6 +95,12 @@ std::vector<sim::Demonstration> read_demos(const std::string& dir, const sim::Ta
       throw Error(path + ": line " + std::to_string(line_no) + ": expected numbers in '" + line + "'");
     }
     d.segment_names = split(cells[8], ';');
+    std::vector<std::string> expected;
+    for (const sim::SegmentSpec& seg : task.segments) expected.push_back(seg.name);
+    if (d.segment_names != expected) {
+      throw Error(path + ": line " + std::to_string(line_no) + ": segments '" + cells[8] +
+                  "' are not those of task '" + task.name + "' (" + task.source + ")");
+    }
     if (cells.size() > 10) d.key_sample = std::atoi(cells[10].c_str());
     if (cells.size() > 9) {
       for (const std::string& e : split(cells[9], ';')) {

@@ -228,6 +228,14 @@ TEST(DemosBadInput, UnreachableTargetIsAnError) {
   expect_bad_task(task_with("  origin: [0.44, -0.42, 0.50]", "  origin: [1.44, -0.42, 0.50]"), {"cannot reach"});
 }
 
+TEST(DemosBadInput, DemonstrationsOfAnotherTaskAreRefused) {
+  const ScratchDir dir;
+  ASSERT_EQ(run_furrow("demos --task seeding --out " + dir.file("s")).exit_code, 0);
+  const auto r = run_furrow("episode --task irrigation --method proposed-2 --target-id 0 --demos " + dir.file("s"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("are not those of task 'irrigation'"), std::string::npos) << r.output;
+}
+
 TEST(DemosBadInput, ImportWithAMissingJointColumnOrOutOfLimits) {
   const ScratchDir dir;
   std::string text = "t,torso_lift_joint,arm_1_joint\n";
