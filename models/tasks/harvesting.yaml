@@ -14,10 +14,10 @@ grid:                          # 5 x 5 fruit positions on a vertical plane, id =
 boundary_targets: [0, 24]      # opposite corners: proposed-2's two demonstrations
 middle_target: 12              # conventional-1's and pastor2009-1's demonstration
 
-# The reachable workspace for the task (paper Fig. 4): from 10 cm behind the robot's origin
-# (where the tucked arm unfolds) to 0.14 m past the fruit plane (x 0.60: a fruit's radius and a
-# hand's depth; the trellis is at x 0.88), from the crate's side (y -0.80) to the robot's home
-# side (the home pose is at y 0.17), from the crate's rim (0.40) to 1.15 m.
+# The reachable workspace for the task (paper Fig. 4): from 10 cm behind the robot's origin (where
+# the tucked arm unfolds) to 0.14 m past the fruit plane (x 0.60: a fruit's radius and a hand's
+# depth; the trellis is at x 0.88), from the crate's side (y -0.80) to the robot's home side (the
+# home pose is at y 0.17), from the crate's rim (0.40) to 1.15 m.
 workspace: {min: [-0.10, -0.80, 0.40], max: [0.74, 0.25, 1.15]}
 tolerances: {position_m: 0.02, orientation_rad: 0.20}
 approach: forward

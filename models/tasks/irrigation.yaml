@@ -17,10 +17,10 @@ grid:                          # 5 x 5 targets on the soil surface, id = 5 * row
 boundary_targets: [0, 24]      # opposite corners: proposed-2's two demonstrations
 middle_target: 12              # conventional-1's and pastor2009-1's demonstration
 
-# The reachable workspace for the task (paper Fig. 4): from 10 cm behind the robot's origin
-# (where the tucked arm unfolds) to 5 cm past the bed's far edge (x 0.80), from the can stand's side (y -0.80) to the robot's home side (the
-# home pose is at y 0.17), from the soil (0.50; the can's bottom is 0.27 below the grasp frame)
-# to 1.20 m.
+# The reachable workspace for the task (paper Fig. 4): from 10 cm behind the robot's origin (where
+# the tucked arm unfolds) to 5 cm past the bed's far edge (x 0.80), from the can stand's side (y
+# -0.80) to the robot's home side (the home pose is at y 0.17), from the soil (0.50; the can's
+# bottom is 0.27 below the grasp frame) to 1.20 m.
 workspace: {min: [-0.10, -0.80, 0.50], max: [0.85, 0.25, 1.20]}
 # the water lands within reach of the rose: 0.09 m out from the can's axis, plus the rose's own
 # spray radius of 0.05 m
