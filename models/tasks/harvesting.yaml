@@ -28,18 +28,23 @@ poses:
                                 # person unfolding the tucked arm pulls the hand first, clear of
                                 # the torso and the head
 
+# tool_point [0.05, 0, 0]: the fruit, between the finger pads, 5 cm ahead of the grasp frame
 segments:
   - name: vegetable_reaching
     via:
-      - {pose: ready, approach: down}          # the arm unfolds to the ready pose (joint space)
-      - {target: [0.0, 0.0, 0.0], tool_point: [0.10, 0.0, 0.0], joint_space: true}   # turns the hand to face the fruit, 5 cm short
-    to: {target: [0.0, 0.0, 0.0], tool_point: [0.05, 0.0, 0.0], event: grasp, key: true}   # the fruit between the pads
+      # the arm unfolds to the ready pose (joint space), then turns the hand to face the fruit,
+      # 5 cm short of it
+      - {pose: ready, approach: down}
+      - {target: [0.0, 0.0, 0.0], tool_point: [0.10, 0.0, 0.0], joint_space: true}
+    to: {target: [0.0, 0.0, 0.0], tool_point: [0.05, 0.0, 0.0], event: grasp, key: true}
   - name: detaching
-    to: {target: [-0.02, 0.0, -0.07], tool_point: [0.05, 0.0, 0.0], event: detach}   # pull it down (and a little back) off its stem (how
-                                                       # far back: bounded by the elbow limit up high)
+    # pull it down (and a little back) off its stem; how far back is bounded by Tiago's elbow
+    # limit at the upper rows
+    to: {target: [-0.02, 0.0, -0.07], tool_point: [0.05, 0.0, 0.0], event: detach}
   - name: placing
+    # turn the hand over (joint space) and hold the fruit over the crate
     lift: true
-    to: {pose: crate, approach: down, tool_point: [0.05, 0.0, 0.0], joint_space: true, event: release}   # turn the hand over
+    to: {pose: crate, approach: down, tool_point: [0.05, 0.0, 0.0], joint_space: true, event: release}
   - name: homing                      # to the ready pose, then the arm folds back (joint space)
     via: [{pose: ready, approach: down, joint_space: true}]
     to: {home: true}
