@@ -6,6 +6,8 @@
 
 #include "furrow/experiments/cli.h"
 #include "furrow/experiments/csv.h"
+#include "furrow/experiments/suite.h"
+#include "furrow/planner/error.h"
 #include "furrow/planner/generalize.h"
 #include "furrow/planner/metrics.h"
 
@@ -78,10 +80,53 @@ void run_dmp_demo(const std::string& out_dir) {
 }  // namespace
 
 void add_run_command(CLI::App& app) {
-  auto out = std::make_shared<std::string>("results/dmp-demo");
-  CLI::App* run = app.add_subcommand("run", "Run the main job (for now: a small DMP demonstration)");
-  run->add_option("--out", *out, "Output folder")->capture_default_str();
-  run->callback([out] { run_dmp_demo(*out); });
+  struct RunArgs {
+    std::string suite, out, shard = "1/1";
+    int jobs = 0;
+    bool resume = false;
+  };
+  auto o = std::make_shared<RunArgs>();
+  CLI::App* run = app.add_subcommand("run", "Run a suite (models/suites/*.yaml); without one, a small DMP demonstration");
+  run->add_option("suite", o->suite, "Suite name (quick, paper) or YAML file");
+  run->add_option("--out", o->out, "Output folder (default: results/<suite>, or results/dmp-demo)");
+  run->add_option("--jobs", o->jobs, "Worker threads (default: the number of cores)");
+  run->add_option("--shard", o->shard, "I/N: run the I-th of N deterministic slices")->capture_default_str();
+  run->add_flag("--resume", o->resume, "Skip the episodes already in the output's journal");
+  run->callback([o] {
+    if (o->suite.empty()) {
+      run_dmp_demo(o->out.empty() ? "results/dmp-demo" : o->out);
+      return;
+    }
+    const suite::SuiteSpec spec = suite::load_suite(o->suite);
+    suite::RunOptions ro;
+    ro.out = o->out.empty() ? "results/" + spec.name : o->out;
+    ro.jobs = o->jobs;
+    ro.resume = o->resume;
+    const size_t slash = o->shard.find('/');
+    try {
+      if (slash == std::string::npos) throw std::invalid_argument("no slash");
+      ro.shard = std::stoi(o->shard.substr(0, slash));
+      ro.shards = std::stoi(o->shard.substr(slash + 1));
+    } catch (const std::exception&) {
+      throw Error("--shard: expected I/N, got '" + o->shard + "'");
+    }
+    const int n = suite::run(spec, ro);
+    std::printf("ran %d episode(s) of suite %s; results in %s\n", n, spec.name.c_str(), ro.out.c_str());
+  });
+
+  struct MergeArgs {
+    std::vector<std::string> dirs;
+    std::string out;
+  };
+  auto m = std::make_shared<MergeArgs>();
+  CLI::App* merge = app.add_subcommand("merge", "Merge the output folders of a suite's shards");
+  merge->add_option("dirs", m->dirs, "Shard output folders")->required();
+  merge->add_option("--out", m->out, "Merged output folder")->required();
+  merge->callback([m] {
+    const suite::SuiteSpec spec = suite::load_suite(m->dirs.front() + "/suite.yaml");
+    suite::merge(spec, m->dirs, m->out);
+    std::printf("merged %zu folder(s) of suite %s into %s\n", m->dirs.size(), spec.name.c_str(), m->out.c_str());
+  });
 }
 
 }  // namespace furrow::cli

@@ -317,6 +317,46 @@ struct EpisodeRunner::Impl {
       return finish("workspace", "the plan leaves the workspace box by " + num(p.max_workspace_violation) + " m");
     }
 
+    // what follows depends on the plan alone: an identical plan (bytes) gives the same outcome
+    const std::string key = plan_key(p, target_id);
+    const auto cached = outcomes.find(key);
+    const Outcome o = cached != outcomes.end() ? cached->second : execute(p, r.target);
+    if (cached == outcomes.end() && cache_outcomes) {
+      Outcome stored = o;
+      stored.execution = sim::ExecutionResult{};  // keep the cache small: no traces
+      outcomes.emplace(key, stored);
+    }
+    r.ik_ms = o.ik_ms;
+    r.sim_ms = o.sim_ms;
+    r.max_tracking_error = o.max_tracking_error;
+    r.n_collisions = o.n_collisions;
+    r.execution = o.execution;
+    return finish(o.reason, o.detail);
+  }
+
+  /// Everything after planning: IK, execution, and the checks.
+  struct Outcome {
+    std::string reason, detail;
+    double ik_ms = 0.0, sim_ms = 0.0, max_tracking_error = 0.0;
+    int n_collisions = 0;
+    sim::ExecutionResult execution;
+  };
+
+  /// The plan's bytes (samples, events, segments) and the target that places the objects.
+  static std::string plan_key(const TaskPlan& p, int target_id) {
+    std::string key(reinterpret_cast<const char*>(p.tool.values.data()), sizeof(double) * p.tool.values.size());
+    for (const sim::DemoEvent& e : p.events) key += e.name + "@" + std::to_string(e.sample) + ";";
+    for (int e : p.segment_end) key += std::to_string(e) + ",";
+    return key + "#" + std::to_string(target_id);
+  }
+
+  Outcome execute(const TaskPlan& p, const Eigen::Vector3d& target) {
+    Outcome o;
+    const auto finish = [&](const std::string& reason, const std::string& detail) {
+      o.reason = reason;
+      o.detail = detail;
+      return o;
+    };
     // IK of the plan, warm-started from home, within the joint limits
     const Clock::time_point t_ik = Clock::now();
     sim::JointPlan joints;
@@ -351,7 +391,7 @@ struct EpisodeRunner::Impl {
         ik.set_options(strict);
       }
       if (st.position_residual > kIkPositionTol || st.orientation_residual > kIkOrientationTol) {
-        r.ik_ms = ms_since(t_ik);
+        o.ik_ms = ms_since(t_ik);
         std::string pinned;
         for (int j = 0; j < chain.n_joints(); ++j) {
           if (q(j) <= chain.lower_limits()(j) + 1e-6 || q(j) >= chain.upper_limits()(j) - 1e-6) {
@@ -365,14 +405,14 @@ struct EpisodeRunner::Impl {
       }
       joints.q.row(k) = q.transpose();
     }
-    r.ik_ms = ms_since(t_ik);
+    o.ik_ms = ms_since(t_ik);
 
     // execution and the remaining checks
-    r.execution = executor.run(joints, r.target);
-    const sim::ExecutionResult& e = r.execution;
-    r.sim_ms = e.total_ms;
-    r.max_tracking_error = e.max_tracking_error;
-    r.n_collisions = static_cast<int>(e.collisions.size());
+    o.execution = executor.run(joints, target);
+    const sim::ExecutionResult& e = o.execution;
+    o.sim_ms = e.total_ms;
+    o.max_tracking_error = e.max_tracking_error;
+    o.n_collisions = static_cast<int>(e.collisions.size());
     if (e.unstable) return finish("unstable", e.unstable_message);
     if (!e.collisions.empty()) {
       const sim::ContactEvent& c = e.collisions.front();
@@ -383,7 +423,6 @@ struct EpisodeRunner::Impl {
       return finish("tracking", "the grasp site left the plan by " + num(e.max_tracking_error) + " m");
     }
     if (!e.goal_met) return finish("goal", e.goal_detail);
-    r.detail = e.goal_detail;
     return finish("", e.goal_detail);
   }
 
@@ -395,6 +434,8 @@ struct EpisodeRunner::Impl {
   kinematics::IkOptions strict, loose;
   Eigen::Isometry3d home;
   std::map<std::tuple<int, dmp::Formulation, int>, std::vector<dmp::DmpParams>> cache;
+  bool cache_outcomes = false;
+  std::map<std::string, Outcome> outcomes;
 };
 
 EpisodeRunner::EpisodeRunner(const sim::TaskSpec& task, const kinematics::Chain& chain,
@@ -410,6 +451,8 @@ TaskPlan EpisodeRunner::plan(const MethodSpec& spec, const Eigen::Vector3d& targ
 }
 
 EpisodeResult EpisodeRunner::run(const MethodSpec& spec, int target_id) { return impl_->run(spec, target_id); }
+
+void EpisodeRunner::cache_outcomes(bool on) { impl_->cache_outcomes = on; }
 
 std::string format_result_table(const EpisodeResult& r) {
   std::string s;

@@ -123,6 +123,11 @@ class EpisodeRunner {
   /// Plans, maps onto the robot, executes and judges the episode at grid target `target_id`.
   EpisodeResult run(const MethodSpec& spec, int target_id);
 
+  /// Remember the outcome (IK, execution, checks) of every distinct plan, so a plan already run
+  /// (the same bytes at the same target, e.g. conventional-db choosing the same demo for several
+  /// database sizes) is not run again. Cached results carry no execution trace. Off by default.
+  void cache_outcomes(bool on);
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
