@@ -83,7 +83,7 @@ void add_run_command(CLI::App& app) {
   struct RunArgs {
     std::string suite, out, shard = "1/1";
     int jobs = 0;
-    bool resume = false;
+    bool resume = false, update_baseline = false;
   };
   auto o = std::make_shared<RunArgs>();
   CLI::App* run = app.add_subcommand("run", "Run a suite (models/suites/*.yaml); without one, a small DMP demonstration");
@@ -92,6 +92,8 @@ void add_run_command(CLI::App& app) {
   run->add_option("--jobs", o->jobs, "Worker threads (default: the number of cores)");
   run->add_option("--shard", o->shard, "I/N: run the I-th of N deterministic slices")->capture_default_str();
   run->add_flag("--resume", o->resume, "Skip the episodes already in the output's journal");
+  run->add_flag("--update-baseline", o->update_baseline,
+                "Rewrite tests/baselines/<suite>.json from this run's success rates");
   run->callback([o] {
     if (o->suite.empty()) {
       run_dmp_demo(o->out.empty() ? "results/dmp-demo" : o->out);
@@ -112,6 +114,12 @@ void add_run_command(CLI::App& app) {
     }
     const int n = suite::run(spec, ro);
     std::printf("ran %d episode(s) of suite %s; results in %s\n", n, spec.name.c_str(), ro.out.c_str());
+    if (o->update_baseline) {
+      const std::string path =
+          (std::filesystem::path(FURROW_MODEL_DIR) / ".." / "tests" / "baselines" / (spec.name + ".json")).lexically_normal().string();
+      io::write_file_atomically(path, suite::baseline_from_summary(ro.out + "/summary.json").dump(2) + "\n");
+      std::printf("wrote the success-rate baseline %s\n", path.c_str());
+    }
   });
 
   struct MergeArgs {

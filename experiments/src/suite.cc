@@ -427,6 +427,44 @@ int run(const SuiteSpec& suite, const RunOptions& o) {
   return finished;
 }
 
+nlohmann::json baseline_from_summary(const std::string& summary_path) {
+  std::ifstream in(summary_path);
+  if (!in) throw Error(summary_path + ": cannot open file (" + std::strerror(errno) + ")");
+  const nlohmann::json summary = nlohmann::json::parse(in);
+  nlohmann::json baseline;
+  baseline["tolerance_episodes"] = 0;  // runs are deterministic on one machine
+  for (const auto& [task, methods] : summary.at("sessions").at("2").items()) {
+    for (const auto& [method, g] : methods.items()) {
+      baseline["sr"][task][method] = g.at("sr");
+      baseline["n"][task][method] = g.at("n");
+    }
+  }
+  return baseline;
+}
+
+std::string compare_with_baseline(const nlohmann::json& summary, const nlohmann::json& baseline) {
+  const int tolerance = baseline.value("tolerance_episodes", 0);
+  std::string table;
+  char line[160];
+  for (const auto& [task, methods] : baseline.at("sr").items()) {
+    for (const auto& [method, was] : methods.items()) {
+      const nlohmann::json* now = nullptr;
+      const auto& s2 = summary.at("sessions").at("2");
+      if (s2.contains(task) && s2.at(task).contains(method)) now = &s2.at(task).at(method);
+      const double before = was.get<double>();
+      const double after = now ? now->at("sr").get<double>() : NAN;
+      const int n = baseline.at("n").at(task).at(method);
+      if (now && std::abs(after - before) <= 100.0 * tolerance / n + 1e-9) continue;
+      std::snprintf(line, sizeof(line), "%-12s %-22s %9.1f %9.1f %+9.1f\n", task.c_str(), method.c_str(), before,
+                    after, after - before);
+      table += line;
+    }
+  }
+  if (table.empty()) return "";
+  std::snprintf(line, sizeof(line), "%-12s %-22s %9s %9s %9s\n", "task", "method", "baseline", "now", "delta");
+  return std::string(line) + table;
+}
+
 void merge(const SuiteSpec& suite, const std::vector<std::string>& dirs, const std::string& out) {
   std::map<long, std::string> all;
   for (const std::string& dir : dirs) {

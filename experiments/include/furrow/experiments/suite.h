@@ -23,6 +23,7 @@
 /// or `furrow merge` of all shards).
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -77,5 +78,13 @@ void merge(const SuiteSpec& suite, const std::vector<std::string>& dirs, const s
 
 /// The header of episodes.csv.
 std::string csv_header();
+
+/// Success rates of `summary.json` (the file at `summary_path`) as a regression baseline:
+/// {"tolerance_episodes": 1, "sr": {"<task>": {"<method label>": SR [%]}}} for session 2.
+nlohmann::json baseline_from_summary(const std::string& summary_path);
+
+/// Compares a summary with a baseline. Returns "" when every SR is within the baseline's
+/// tolerance (in episodes of its group), else a table: task, method, baseline, now, delta.
+std::string compare_with_baseline(const nlohmann::json& summary, const nlohmann::json& baseline);
 
 }  // namespace furrow::suite
