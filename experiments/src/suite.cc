@@ -141,7 +141,7 @@ void write_results(const SuiteSpec& suite, const std::vector<Episode>& episodes,
         break;
       }
     }
-    summary["M_i"][std::get<0>(key)][label("conventional-db", 0, std::get<2>(key))] = m;
+    summary["M_i"][std::get<0>(key)][std::get<2>(key) ? "guard" : "no_guard"] = m;
   }
   const bool session_two = std::find(suite.sessions.begin(), suite.sessions.end(), 2) != suite.sessions.end();
   std::vector<Row> derived;

@@ -75,7 +75,7 @@ methods:
   const auto r = run_furrow("run " + suite + " --out " + dir.file("out"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json summary = nlohmann::json::parse(read_file(dir.file("out/summary.json")));
-  const int m = summary.at("M_i").at("irrigation").at("conventional-db/0");
+  const int m = summary.at("M_i").at("irrigation").at("no_guard");
   EXPECT_GE(m, 1);
   EXPECT_LE(m, 25);
   // every session-2 row is the session-1 row at k = M_i, but for its session
