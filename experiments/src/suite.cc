@@ -1,7 +1,11 @@
 #include "furrow/experiments/suite.h"
 
+#include <mujoco/mujoco.h>
+#include <sys/utsname.h>
+
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -103,6 +107,107 @@ void repair_journal(const std::string& path, const std::map<long, std::string>& 
   std::string text;
   for (const auto& [i, r] : rows) text += std::to_string(i) + "," + r + "\n";
   io::write_file_atomically(path, text);
+}
+
+/// report.md: furrow's headline figures beside the paper's (Sec. IV.C).
+std::string report_markdown(const SuiteSpec& suite, const nlohmann::json& summary) {
+  std::string md = "# furrow report: suite `" + suite.name + "`\n\n";
+  md += std::to_string(summary.value("episodes", 0)) + " episodes (" + std::to_string(summary.value("episodes_run", 0)) +
+        " run, the rest derived). Numbers: `summary.json`; every episode: `episodes.csv`.\n\n";
+  char buf[256];
+  if (summary.contains("M_i")) {
+    // the paper's Sec. IV.C: H 5, D 9, S 4, I 6 demonstrations (24 in total)
+    const std::map<std::string, int> paper = {{"harvesting", 5}, {"digging", 9}, {"seeding", 4}, {"irrigation", 6}};
+    md += "## Session 1: demonstrations needed for SR > 90 % (M_i)\n\n| task | paper | furrow |\n|---|---|---|\n";
+    for (const auto& [task, by_guard] : summary.at("M_i").items()) {
+      const auto it = paper.find(task);
+      std::snprintf(buf, sizeof(buf), "| %s | %s | %d |\n", task.c_str(),
+                    it == paper.end() ? "-" : std::to_string(it->second).c_str(),
+                    by_guard.value("no_guard", by_guard.begin()->get<int>()));
+      md += buf;
+    }
+    md += "\nfurrow's M_i of 25 means no database size reached SR > 90 %.\n\n";
+  }
+  if (summary.contains("sessions") && summary.at("sessions").contains("2")) {
+    md += "## Session 2: success rate per method [%] (furrow; the paper: proposed-2 > 90 % on every task, mean "
+          "95.6 %; conventional-1 about 52 % on digging and seeding; conventional-db > 90 %)\n\n";
+    const auto& s2 = summary.at("sessions").at("2");
+    std::vector<std::string> methods;
+    for (const auto& [task, ms] : s2.items()) {
+      for (const auto& [m, g] : ms.items()) {
+        if (std::find(methods.begin(), methods.end(), m) == methods.end()) methods.push_back(m);
+      }
+    }
+    md += "| task |";
+    for (const std::string& m : methods) md += " " + m + " |";
+    md += "\n|---|";
+    for (size_t i = 0; i < methods.size(); ++i) md += "---|";
+    md += "\n";
+    for (const auto& [task, ms] : s2.items()) {
+      md += "| " + task + " |";
+      for (const std::string& m : methods) {
+        if (ms.contains(m)) {
+          std::snprintf(buf, sizeof(buf), " %.0f (paper rule %.0f) |", ms.at(m).at("sr").get<double>(),
+                        ms.at(m).at("paper_sr").get<double>());
+          md += buf;
+        } else {
+          md += " - |";
+        }
+      }
+      md += "\n";
+    }
+    md += "\n\"paper rule\": the paper's own success criterion, every planned sample inside the workspace box.\n\n";
+  }
+  if (summary.contains("max_npe")) {
+    md += "## Largest NPE per method (the paper: conventional-1 0.32, conventional-db 0.09, proposed-2 0.16)\n\n"
+          "| task | method | max NPE |\n|---|---|---|\n";
+    for (const auto& [task, ms] : summary.at("max_npe").items()) {
+      for (const auto& [m, v] : ms.items()) {
+        std::snprintf(buf, sizeof(buf), "| %s | %s | %.3f |\n", task.c_str(), m.c_str(), v.get<double>());
+        md += buf;
+      }
+    }
+    md += "\n";
+  }
+  md += "Not in this report yet: session 3 (the plant), the paper's Figs. 8-11 as plots, and the written "
+        "comparison of why furrow differs from the paper.\n";
+  return md;
+}
+
+using Clock = std::chrono::steady_clock;
+
+/// The first line a shell command prints, or "unknown".
+std::string first_line_of(const std::string& command) {
+  FILE* pipe = ::popen((command + " 2>/dev/null").c_str(), "r");
+  if (!pipe) return "unknown";
+  char buf[256] = {0};
+  const bool got = std::fgets(buf, sizeof(buf), pipe) != nullptr;
+  ::pclose(pipe);
+  std::string line = got ? buf : "";
+  while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
+  return line.empty() ? "unknown" : line;
+}
+
+/// manifest.json: what produced these results (suite, seeds, revision, versions, machine, time).
+void write_manifest(const SuiteSpec& suite, const RunOptions& o, double wall_s, int episodes_run) {
+  nlohmann::json m;
+  m["suite"] = suite.name;
+  m["suite_file"] = suite.source;
+  m["demo_seeds"] = suite.demo_seeds;
+  m["git_revision"] = first_line_of("git -C '" + std::string(FURROW_MODEL_DIR) + "' rev-parse HEAD");
+  m["versions"] = {{"mujoco", mj_version()},
+                   {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
+                                 std::to_string(EIGEN_MINOR_VERSION)},
+                   {"compiler", __VERSION__}};
+  struct utsname u {};
+  m["machine"] = ::uname(&u) == 0 ? std::string(u.sysname) + " " + u.release + " " + u.machine : "unknown";
+  m["cores"] = std::thread::hardware_concurrency();
+  m["jobs"] = o.jobs;
+  m["shard"] = std::to_string(o.shard) + "/" + std::to_string(o.shards);
+  m["gl_renderer"] = "none: this run renders nothing";
+  m["episodes_run"] = episodes_run;
+  m["wall_time_s"] = wall_s;
+  io::write_file_atomically(o.out + "/manifest.json", m.dump(2) + "\n");
 }
 
 std::string label(const std::string& method, int db_size, bool guard) {
@@ -226,7 +331,14 @@ void write_results(const SuiteSpec& suite, const std::vector<Episode>& episodes,
   }
   summary["episodes"] = rows.size();
   summary["episodes_run"] = episodes.size();
+  // the largest NPE per session-2 method and task (the paper quotes maxima)
+  for (const Row& r : rows) {
+    if (r.session != 2 || !std::isfinite(r.npe)) continue;
+    nlohmann::json& m = summary["max_npe"][r.task][label(r.method, r.db_size, r.guard)];
+    if (m.is_null() || r.npe > m.get<double>()) m = r.npe;
+  }
   io::write_file_atomically(out + "/summary.json", summary.dump(2) + "\n");
+  io::write_file_atomically(out + "/report.md", report_markdown(suite, summary));
 }
 
 }  // namespace
@@ -335,6 +447,7 @@ std::vector<Episode> enumerate(const SuiteSpec& suite) {
 }
 
 int run(const SuiteSpec& suite, const RunOptions& o) {
+  const Clock::time_point started = Clock::now();
   if (o.shards < 1 || o.shard < 1 || o.shard > o.shards) {
     throw Error("--shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards) + ": expected I/N with 1 <= I <= N");
   }
@@ -424,6 +537,7 @@ int run(const SuiteSpec& suite, const RunOptions& o) {
 
   done = read_journal(journal_path);
   if (done.size() == episodes.size()) write_results(suite, episodes, done, o.out);
+  write_manifest(suite, o, std::chrono::duration<double>(Clock::now() - started).count(), finished);
   return finished;
 }
 

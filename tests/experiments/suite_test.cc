@@ -78,6 +78,8 @@ methods:
   const int m = summary.at("M_i").at("irrigation").at("no_guard");
   EXPECT_GE(m, 1);
   EXPECT_LE(m, 25);
+  const std::string report = read_file(dir.file("out/report.md"));
+  EXPECT_NE(report.find("| irrigation | 6 | " + std::to_string(m) + " |"), std::string::npos) << report;
   // every session-2 row is the session-1 row at k = M_i, but for its session
   const std::string csv = read_file(dir.file("out/episodes.csv"));
   for (int target : {0, 12}) {
