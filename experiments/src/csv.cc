@@ -24,7 +24,7 @@ std::string trim(const std::string& s) {
   return s.substr(a, s.find_last_not_of(ws) - a + 1);
 }
 
-std::vector<std::string> split(const std::string& line) {
+std::vector<std::string> csv_cells(const std::string& line) {
   std::vector<std::string> cells;
   std::string cell;
   std::istringstream in(line);
@@ -34,6 +34,14 @@ std::vector<std::string> split(const std::string& line) {
 }
 
 }  // namespace
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::string item;
+  std::istringstream in(s);
+  while (std::getline(in, item, sep)) out.push_back(item);
+  return out;
+}
 
 std::string format_double(double value) {
   char buf[64];
@@ -56,7 +64,7 @@ Trajectory read_trajectory_csv(const std::string& path) {
     if (!trim(line).empty()) break;
   }
   if (trim(line).empty()) throw Error(path + ": empty file, expected a header 't,<dof names>'");
-  const std::vector<std::string> header = split(trim(line));
+  const std::vector<std::string> header = csv_cells(trim(line));
   if (header.front() != "t") {
     fail(line_no, "column 1: expected the header 't', got '" + header.front() + "'");
   }
@@ -74,7 +82,7 @@ Trajectory read_trajectory_csv(const std::string& path) {
   while (std::getline(in, line)) {
     ++line_no;
     if (trim(line).empty()) continue;
-    const std::vector<std::string> cells = split(trim(line));
+    const std::vector<std::string> cells = csv_cells(trim(line));
     if (cells.size() != n_cols) {
       fail(line_no, "expected " + std::to_string(n_cols) + " cells, got " +
                         std::to_string(cells.size()) + " (ragged row)");

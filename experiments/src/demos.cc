@@ -18,14 +18,6 @@ std::string join(const std::vector<std::string>& items) {
   return s;
 }
 
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::string item;
-  std::istringstream in(s);
-  while (std::getline(in, item, sep)) out.push_back(item);
-  return out;
-}
-
 std::string file_stem(const sim::TaskSpec& task, int id) {
   return task.name + "_" + std::to_string(id);
 }

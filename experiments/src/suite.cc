@@ -33,14 +33,6 @@ constexpr int kGridSize = 25;            // the paper's 5 x 5 targets, session 1
 constexpr double kSessionOneSr = 90.0;   // M_i: the smallest k with SR above this [%]
 constexpr double kAlpha = 0.05;          // Bonferroni: p < alpha / N_c
 
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::string item;
-  std::istringstream in(s);
-  while (std::getline(in, item, sep)) out.push_back(item);
-  return out;
-}
-
 std::string row(const Episode& e, const episode::EpisodeResult& r) {
   const auto f = io::format_double;
   std::string s = std::to_string(e.session) + "," + e.task + "," + e.spec.method + "," +
@@ -66,7 +58,7 @@ struct Row {
 };
 
 Row parse_row(const std::string& text) {
-  const std::vector<std::string> c = split(text, ',');
+  const std::vector<std::string> c = io::split(text, ',');
   if (c.size() < 22) throw Error("journal: malformed row '" + text + "'");
   Row r;
   r.text = text;
@@ -281,7 +273,7 @@ void write_results(const SuiteSpec& suite, const std::vector<Episode>& episodes,
       if (std::isfinite(r->npe)) npe.push_back(r->npe);
       if (std::isfinite(r->hli)) hli.push_back(r->hli);
     }
-    const std::vector<std::string> k = split(key, '/');
+    const std::vector<std::string> k = io::split(key, '/');
     nlohmann::json g;
     g["n"] = group.size();
     g["sr"] = 100.0 * ok / static_cast<double>(group.size());

@@ -3,6 +3,7 @@
 /// Trajectory CSV files: a header `t,<column names>` and one uniformly spaced sample per row.
 
 #include <string>
+#include <vector>
 
 #include "furrow/planner/trajectory.h"
 
@@ -28,6 +29,9 @@ void write_trajectory_csv(const std::string& path, const Trajectory& trajectory)
 /// Writes `text` to `path` atomically (temporary file in the same folder, then rename).
 /// Throws furrow::Error naming the path when the folder is missing or not writable.
 void write_file_atomically(const std::string& path, const std::string& text);
+
+/// The pieces of `s` between the separators `sep` (a trailing separator adds no empty piece).
+std::vector<std::string> split(const std::string& s, char sep);
 
 /// Shortest decimal text that parses back to exactly `value`.
 std::string format_double(double value);
