@@ -55,9 +55,8 @@ void check_step(double dt, const char* option) {
   }
 }
 
-/// Fit a demo file, prefixing errors with the file name.
-dmp::DmpParams fit_file(const std::string& path, const dmp::DmpConfig& config) {
-  const Trajectory demo = io::read_trajectory_csv(path);
+/// Fit the demo read from `path`, prefixing errors with the file name.
+dmp::DmpParams fit_demo(const Trajectory& demo, const std::string& path, const dmp::DmpConfig& config) {
   try {
     return dmp::fit(demo, config);
   } catch (const Error& e) {
@@ -88,12 +87,7 @@ void run_fit(const FitOptions& o) {
   config.formulation = dmp::parse_formulation(o.formulation);
   config.n_basis = o.kernels;
   const Trajectory demo = io::read_trajectory_csv(o.demo);
-  dmp::DmpParams p;
-  try {
-    p = dmp::fit(demo, config);
-  } catch (const Error& e) {
-    throw Error(o.demo + ": " + e.what());
-  }
+  const dmp::DmpParams p = fit_demo(demo, o.demo, config);
   const double npe = reproduction_npe(demo, p);
   io::save_dmp(o.out, p);
   std::printf("fitted a DMP (%s) to %s: %d position DoF(s)%s, %d kernels, tau %.4g s, dt %.4g s\n",
@@ -155,7 +149,7 @@ void run_generalize(const GeneralizeOptions& o) {
   std::vector<generalize::Example> examples;
   for (const std::string& path : o.demos) {
     generalize::Example e;
-    e.dmp = fit_file(path, config);
+    e.dmp = fit_demo(io::read_trajectory_csv(path), path, config);
     e.target = e.dmp.g;
     if (!examples.empty() && e.dmp.column_names() != examples.front().dmp.column_names()) {
       throw Error(path + ": columns differ from those of " + o.demos.front());
