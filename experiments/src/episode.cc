@@ -285,18 +285,23 @@ struct EpisodeRunner::Impl {
   }
 
   EpisodeResult run(const MethodSpec& spec, int target_id) {
-    const Clock::time_point t0 = Clock::now();
     if (target_id < 0 || target_id >= task.n_targets()) {
       throw Error(task.source + ": target id " + std::to_string(target_id) + " outside 0.." +
                   std::to_string(task.n_targets() - 1));
     }
+    return run_at(spec, task.target(target_id), target_id, demos[std::size_t(target_id)]);
+  }
+
+  EpisodeResult run_at(const MethodSpec& spec, const Eigen::Vector3d& target, int target_id,
+                       const sim::Demonstration& truth) {
+    const Clock::time_point t0 = Clock::now();
     EpisodeResult r;
     r.task = task.name;
     r.method = spec.method;
     r.db_size = spec.db_size;
     r.workspace_guard = spec.workspace_guard;
     r.target_id = target_id;
-    r.target = task.target(target_id);
+    r.target = target;
     r.plan = plan(spec, r.target, {}, {});
     r.plan_ms = ms_since(t0);
     const TaskPlan& p = r.plan;
@@ -310,7 +315,7 @@ struct EpisodeRunner::Impl {
       return r;
     };
     if (!p.degenerate.empty()) return finish("degenerate", p.degenerate);
-    measure(task, p, demos[target_id], r);
+    measure(task, p, truth, r);
     r.paper_success = p.paper_success;
     r.max_workspace_violation = p.max_workspace_violation;
     if (!p.paper_success && !spec.workspace_guard) {
@@ -319,7 +324,7 @@ struct EpisodeRunner::Impl {
 
     // what follows depends on the plan alone: an identical plan (bytes) gives the same outcome
     const std::string key = plan_key(p, target_id);
-    const auto cached = outcomes.find(key);
+    const auto cached = frame_fps > 0.0 ? outcomes.end() : outcomes.find(key);  // frames: run it
     const Outcome o = cached != outcomes.end() ? cached->second : execute(p, r.target);
     if (cached == outcomes.end() && cache_outcomes) {
       Outcome stored = o;
@@ -435,6 +440,7 @@ struct EpisodeRunner::Impl {
   Eigen::Isometry3d home;
   std::map<std::tuple<int, dmp::Formulation, int>, std::vector<dmp::DmpParams>> cache;
   bool cache_outcomes = false;
+  double frame_fps = 0.0;
   std::map<std::string, Outcome> outcomes;
 };
 
@@ -452,7 +458,17 @@ TaskPlan EpisodeRunner::plan(const MethodSpec& spec, const Eigen::Vector3d& targ
 
 EpisodeResult EpisodeRunner::run(const MethodSpec& spec, int target_id) { return impl_->run(spec, target_id); }
 
+EpisodeResult EpisodeRunner::run_at(const MethodSpec& spec, const Eigen::Vector3d& target, int target_id,
+                                    const sim::Demonstration& truth) {
+  return impl_->run_at(spec, target, target_id, truth);
+}
+
 void EpisodeRunner::cache_outcomes(bool on) { impl_->cache_outcomes = on; }
+
+void EpisodeRunner::record_frames(double fps) {
+  impl_->executor.record_frames(fps);
+  impl_->frame_fps = fps;
+}
 
 std::string format_result_table(const EpisodeResult& r) {
   std::string s;

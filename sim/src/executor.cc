@@ -182,6 +182,7 @@ struct Executor::Impl {
   double rack_cup_floor_z = 0.50, rack_cup_top_z = 0.58;  ///< the rack's cup [m]
   Eigen::Vector3d crate_pos = Eigen::Vector3d::Zero();
   bool has_crate = false, has_rack = false, has_stand = false;
+  double frame_fps = 0.0;  ///< 0: no frames
 
   Impl(const TaskSpec& t, const ModelPtr& mp) : task(t), model(&mp), m(mp.get()) {
     install_mujoco_handlers();
@@ -268,6 +269,11 @@ Executor::~Executor() = default;
 
 ExecutionResult Executor::run(const JointPlan& plan, const Eigen::Vector3d& target) {
   return impl_->run(plan, target);
+}
+
+void Executor::record_frames(double fps) {
+  if (!(fps >= 0.0)) throw furrow::Error("record_frames: expected fps >= 0, got " + fmt(fps));
+  impl_->frame_fps = fps;
 }
 
 namespace {
@@ -420,6 +426,13 @@ ExecutionResult Executor::Impl::run(const JointPlan& plan, const Eigen::Vector3d
     }
   };
   record_samples(0.0);
+  double next_frame_t = 0.0;
+  const auto record_frame = [&](bool last) {
+    if (frame_fps <= 0.0 || (!last && d->time < next_frame_t - 1e-9)) return;
+    result.frames.push_back({d->time, std::vector<double>(d->qpos, d->qpos + m->nq)});
+    next_frame_t += 1.0 / frame_fps;
+  };
+  record_frame(false);
 
   double q_des[kPlanJoints], qd_des[kPlanJoints], qdd_des[kPlanJoints];
   for (int k = 0; k < n_total; ++k) {
@@ -541,6 +554,7 @@ ExecutionResult Executor::Impl::run(const JointPlan& plan, const Eigen::Vector3d
       }
     }
     record_samples(d->time);
+    record_frame(false);
 
     // unintended contacts (the contact list is of the step's start state)
     for (int c = 0; c < d->ncon; ++c) {
@@ -658,6 +672,7 @@ ExecutionResult Executor::Impl::run(const JointPlan& plan, const Eigen::Vector3d
     for (std::size_t i = 0; i < event_log.size(); ++i) detail_out << (i ? "; " : "") << event_log[i];
     detail_out << "]";
   }
+  if (frame_fps > 0.0 && (result.frames.empty() || result.frames.back().t < d->time)) record_frame(true);
   result.goal_met = goal;
   if (task_object >= 0) {
     result.detached = detached[std::size_t(task_object)];

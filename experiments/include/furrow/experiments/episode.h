@@ -128,6 +128,16 @@ class EpisodeRunner {
   /// database sizes) is not run again. Cached results carry no execution trace. Off by default.
   void cache_outcomes(bool on);
 
+  /// The same episode at any target position (session 3's fruits on the plant): `target_id`
+  /// labels the result, `truth` is the demonstration at that target (NPE and key errors).
+  EpisodeResult run_at(const MethodSpec& spec, const Eigen::Vector3d& target, int target_id,
+                       const sim::Demonstration& truth);
+
+  /// Record the executed state every 1/fps of simulated time (EpisodeResult::execution.frames,
+  /// for rendering); such episodes are always executed, never taken from the outcome cache.
+  /// 0 (the default) records none.
+  void record_frames(double fps);
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -86,6 +86,13 @@ struct ContactEvent {
   double depth = 0.0;   ///< largest penetration seen [m] (positive)
 };
 
+/// The whole simulation state that rendering needs at one instant: mjData's qpos (the robot
+/// and every free object) and the fingers' and held objects' state follow from it.
+struct StateFrame {
+  double t = 0.0;             ///< simulation time [s]
+  std::vector<double> qpos;   ///< (nq)
+};
+
 /// What an execution did.
 struct ExecutionResult {
   bool unstable = false;          ///< MuJoCo raised a warning (or NaN): the run stopped there
@@ -97,6 +104,7 @@ struct ExecutionResult {
   Eigen::Vector3d object_final = Eigen::Vector3d::Zero();  ///< task object's final position [m]
   std::string goal_detail;        ///< what was measured, e.g. "seed 0.004 m from the hole"
   Trajectory executed_tool;       ///< t,x,y,z,qw,qx,qy,qz of the grasp site at the plan's rate
+  std::vector<StateFrame> frames; ///< every 1/fps of simulated time (Executor::record_frames)
   int n_steps = 0;                ///< mj_step calls
   double physics_ms = 0.0;        ///< wall time inside mj_step [ms]
   double total_ms = 0.0;          ///< wall time of run() [ms]
@@ -112,6 +120,10 @@ class Executor {
   /// Runs `plan` for the episode at `target` [m] (which places the task's objects: the hole,
   /// the seed row, the fruit). Deterministic: the same plan and target give the same bytes.
   ExecutionResult run(const JointPlan& plan, const Eigen::Vector3d& target);
+
+  /// Record a StateFrame every 1/fps of simulated time from t = 0 (and the last state) in
+  /// ExecutionResult::frames; 0 (the default) records none. \throws furrow::Error if fps < 0.
+  void record_frames(double fps);
 
  private:
   struct Impl;
