@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return 2;
+  } catch (const furrow::cli::Interrupted&) {
+    return 130;
   } catch (const furrow::Error& e) {
     std::fprintf(stderr, "furrow: error: %s\n", e.what());
     return 2;

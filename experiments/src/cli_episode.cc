@@ -18,7 +18,7 @@ struct EpisodeOptions {
   int target_id = -1;
   std::vector<double> target;
   int db_size = 0;
-  bool guard = false, json = false;
+  bool guard = false, json = false, plant = false;
 };
 
 episode::MethodSpec method_spec(const EpisodeOptions& o) {
@@ -31,10 +31,13 @@ episode::MethodSpec method_spec(const EpisodeOptions& o) {
   return spec;
 }
 
-/// The task's runner: demonstrations from --demos, or recorded now with the default seed.
+/// The task's runner: demonstrations from --demos, or recorded now with the default seed; on the
+/// plant scene (session 3) if `plant`.
 std::unique_ptr<episode::EpisodeRunner> make_runner(const EpisodeOptions& o, sim::TaskSpec& task,
-                                                    sim::ModelPtr& model) {
+                                                    sim::ModelPtr& model, bool plant = false) {
   task = io::load_task_by_name(o.task);
+  if (plant && task.name != "harvesting") throw Error("--plant: the plant is harvesting's scene, not " + task.name + "'s");
+  if (plant) task = episode::plant_task(task);
   const kinematics::Chain chain = io::load_tiago_chain();
   std::vector<sim::Demonstration> demos =
       o.demos.empty() ? io::record_task_demos(task, chain, io::kDefaultDemoSeed) : io::read_demos(o.demos, task);
@@ -97,11 +100,25 @@ void add_episode_commands(CLI::App& app) {
   add_common(ep, *eo);
   ep->add_option("--target-id", eo->target_id, "Grid target id")->required();
   ep->add_flag("--json", eo->json, "Print the result as JSON");
+  ep->add_flag("--plant", eo->plant, "Session 3: harvesting on the plant scene; --target-id is the fruit (0-4)");
   ep->callback([eo] {
     sim::TaskSpec task;
     sim::ModelPtr model;
-    auto runner = make_runner(*eo, task, model);
-    const episode::EpisodeResult r = runner->run(method_spec(*eo), eo->target_id);
+    episode::EpisodeResult r;
+    if (eo->plant) {
+      // session 3: the lab's demonstrations, executed on the plant scene at a fruit
+      if (eo->target_id < 0 || eo->target_id >= episode::kPlantFruits) {
+        throw Error("--plant: expected a fruit number 0.." + std::to_string(episode::kPlantFruits - 1) +
+                    " as --target-id, got " + std::to_string(eo->target_id));
+      }
+      auto runner = make_runner(*eo, task, model, true);
+      const std::vector<Eigen::Vector3d> fruits = episode::plant_fruits(model, task.scene);
+      r = runner->run_at(method_spec(*eo), fruits[size_t(eo->target_id)], eo->target_id,
+                         episode::plant_truth(task, io::load_tiago_chain(), fruits, io::kDefaultDemoSeed)
+                             [size_t(eo->target_id)]);
+    } else {
+      r = make_runner(*eo, task, model)->run(method_spec(*eo), eo->target_id);
+    }
     std::printf("%s\n", (eo->json ? episode::format_result_json(r) : episode::format_result_table(r)).c_str());
   });
 }

@@ -4,6 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
+#include <map>
+#include <mutex>
+#include <future>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <tuple>
@@ -143,6 +147,69 @@ std::vector<int> database_targets(const sim::TaskSpec& task, const MethodSpec& s
   }
   return {task.middle_target};
 }
+
+namespace {
+
+/// Everything after planning: IK, execution, and the checks.
+struct Outcome {
+  std::string reason, detail;
+  double ik_ms = 0.0, sim_ms = 0.0, max_tracking_error = 0.0;
+  double exec_key_position_error = NAN, exec_key_orientation_error = NAN;
+  int n_collisions = 0;
+  sim::ExecutionResult execution;
+};
+
+/// FNV-1a, 64 bits, from `seed`.
+std::uint64_t fnv1a(const std::string& bytes, std::uint64_t seed) {
+  std::uint64_t h = seed;
+  for (unsigned char c : bytes) h = (h ^ c) * 0x100000001b3ULL;
+  return h;
+}
+
+}  // namespace
+
+/// Outcomes by plan: a 128-bit digest of the plan's bytes (two independent 64-bit hashes) ->
+/// the outcome, computed once. A runner that finds a plan in flight on another thread waits.
+class OutcomeCache {
+ public:
+  using Key = std::pair<std::uint64_t, std::uint64_t>;
+
+  static Key digest(const std::string& bytes) {
+    return {std::hash<std::string>{}(bytes), fnv1a(bytes, 0xcbf29ce484222325ULL)};
+  }
+
+  /// The outcome of `key`, from `compute` unless a thread has computed or is computing it.
+  template <class F>
+  Outcome get(const Key& key, F compute) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    const auto it = outcomes_.find(key);
+    if (it != outcomes_.end()) {
+      const std::shared_future<Outcome> f = it->second;
+      lock.unlock();
+      return f.get();
+    }
+    std::promise<Outcome> promise;
+    outcomes_.emplace(key, promise.get_future().share());
+    lock.unlock();
+    try {
+      Outcome o = compute();
+      Outcome stored = o;
+      stored.execution = sim::ExecutionResult{};  // keep the cache small: no traces
+      stored.ik_ms = stored.sim_ms = 0.0;         // a cache hit spends no IK or simulation time
+      promise.set_value(std::move(stored));
+      return o;
+    } catch (...) {
+      promise.set_exception(std::current_exception());
+      throw;
+    }
+  }
+
+ private:
+  std::mutex mutex_;
+  std::map<Key, std::shared_future<Outcome>> outcomes_;
+};
+
+std::shared_ptr<OutcomeCache> make_outcome_cache() { return std::make_shared<OutcomeCache>(); }
 
 struct EpisodeRunner::Impl {
   Impl(const sim::TaskSpec& t, const kinematics::Chain& c, std::vector<sim::Demonstration> d,
@@ -323,36 +390,27 @@ struct EpisodeRunner::Impl {
     }
 
     // what follows depends on the plan alone: an identical plan (bytes) gives the same outcome
-    const std::string key = plan_key(p, target_id);
-    const auto cached = frame_fps > 0.0 ? outcomes.end() : outcomes.find(key);  // frames: run it
-    const Outcome o = cached != outcomes.end() ? cached->second : execute(p, r.target);
-    if (cached == outcomes.end() && cache_outcomes) {
-      Outcome stored = o;
-      stored.execution = sim::ExecutionResult{};  // keep the cache small: no traces
-      outcomes.emplace(key, stored);
-    }
+    // (an episode that records frames is always executed)
+    const Outcome o = outcomes && frame_fps == 0.0
+                          ? outcomes->get(OutcomeCache::digest(plan_key(p, r.target)), [&] { return execute(p, r.target); })
+                          : execute(p, r.target);
     r.ik_ms = o.ik_ms;
     r.sim_ms = o.sim_ms;
     r.max_tracking_error = o.max_tracking_error;
+    r.exec_key_position_error = o.exec_key_position_error;
+    r.exec_key_orientation_error = o.exec_key_orientation_error;
     r.n_collisions = o.n_collisions;
     r.execution = o.execution;
     return finish(o.reason, o.detail);
   }
 
-  /// Everything after planning: IK, execution, and the checks.
-  struct Outcome {
-    std::string reason, detail;
-    double ik_ms = 0.0, sim_ms = 0.0, max_tracking_error = 0.0;
-    int n_collisions = 0;
-    sim::ExecutionResult execution;
-  };
 
   /// The plan's bytes (samples, events, segments) and the target that places the objects.
-  static std::string plan_key(const TaskPlan& p, int target_id) {
+  static std::string plan_key(const TaskPlan& p, const Eigen::Vector3d& target) {
     std::string key(reinterpret_cast<const char*>(p.tool.values.data()), sizeof(double) * p.tool.values.size());
     for (const sim::DemoEvent& e : p.events) key += e.name + "@" + std::to_string(e.sample) + ";";
     for (int e : p.segment_end) key += std::to_string(e) + ",";
-    return key + "#" + std::to_string(target_id);
+    return key + "#" + std::string(reinterpret_cast<const char*>(target.data()), sizeof(double) * 3);
   }
 
   Outcome execute(const TaskPlan& p, const Eigen::Vector3d& target) {
@@ -415,6 +473,14 @@ struct EpisodeRunner::Impl {
     // execution and the remaining checks
     o.execution = executor.run(joints, target);
     const sim::ExecutionResult& e = o.execution;
+    // where the executed grasp frame was at the key sample, against the task's nominal key pose
+    if (p.key_sample < e.executed_tool.n_samples()) {
+      const auto row = e.executed_tool.values.row(p.key_sample);
+      const Eigen::Isometry3d want = sim::nominal_pose(task, key_pose(), target, home);
+      const Eigen::Quaterniond q_exec = Eigen::Quaterniond(row(3), row(4), row(5), row(6)).normalized();
+      o.exec_key_position_error = (Eigen::Vector3d(row(0), row(1), row(2)) - want.translation()).norm();
+      o.exec_key_orientation_error = quat::angle_between(q_exec, Eigen::Quaterniond(want.linear()));
+    }
     o.sim_ms = e.total_ms;
     o.max_tracking_error = e.max_tracking_error;
     o.n_collisions = static_cast<int>(e.collisions.size());
@@ -431,6 +497,17 @@ struct EpisodeRunner::Impl {
     return finish("", e.goal_detail);
   }
 
+  /// The task's key pose (the one marked key: true; the first segment's end if none is).
+  const sim::PoseSpec& key_pose() const {
+    for (const sim::SegmentSpec& seg : task.segments) {
+      for (const sim::PoseSpec& v : seg.via) {
+        if (v.key) return v;
+      }
+      if (seg.end.key) return seg.end;
+    }
+    return task.segments.front().end;
+  }
+
   const sim::TaskSpec task;
   const kinematics::Chain chain;
   const std::vector<sim::Demonstration> demos;
@@ -439,9 +516,8 @@ struct EpisodeRunner::Impl {
   kinematics::IkOptions strict, loose;
   Eigen::Isometry3d home;
   std::map<std::tuple<int, dmp::Formulation, int>, std::vector<dmp::DmpParams>> cache;
-  bool cache_outcomes = false;
+  std::shared_ptr<OutcomeCache> outcomes;  ///< null: every plan is executed
   double frame_fps = 0.0;
-  std::map<std::string, Outcome> outcomes;
 };
 
 EpisodeRunner::EpisodeRunner(const sim::TaskSpec& task, const kinematics::Chain& chain,
@@ -463,11 +539,37 @@ EpisodeResult EpisodeRunner::run_at(const MethodSpec& spec, const Eigen::Vector3
   return impl_->run_at(spec, target, target_id, truth);
 }
 
-void EpisodeRunner::cache_outcomes(bool on) { impl_->cache_outcomes = on; }
+void EpisodeRunner::share_outcomes(std::shared_ptr<OutcomeCache> cache) { impl_->outcomes = std::move(cache); }
 
 void EpisodeRunner::record_frames(double fps) {
   impl_->executor.record_frames(fps);
   impl_->frame_fps = fps;
+}
+
+sim::TaskSpec plant_task(const sim::TaskSpec& harvesting) {
+  sim::TaskSpec task = harvesting;
+  task.scene = std::string(FURROW_MODEL_DIR) + "/scenes/harvesting_plant.xml";
+  return task;
+}
+
+std::vector<Eigen::Vector3d> plant_fruits(const sim::ModelPtr& model, const std::string& scene) {
+  const mjModel* m = model.get();
+  std::vector<Eigen::Vector3d> fruits;
+  for (int i = 0; i < kPlantFruits; ++i) {
+    const std::string name = "fruit_" + std::to_string(i);
+    const int body = mj_name2id(m, mjOBJ_BODY, name.c_str());
+    if (body < 0 || m->body_parentid[body] != 0) throw Error(scene + ": no free body '" + name + "' on the world");
+    fruits.emplace_back(m->body_pos[3 * body], m->body_pos[3 * body + 1], m->body_pos[3 * body + 2]);
+  }
+  return fruits;
+}
+
+std::vector<sim::Demonstration> plant_truth(const sim::TaskSpec& task, const kinematics::Chain& chain,
+                                            const std::vector<Eigen::Vector3d>& fruits, std::uint64_t seed) {
+  sim::Demonstrator person(task, chain);
+  std::vector<sim::Demonstration> truth;
+  for (size_t f = 0; f < fruits.size(); ++f) truth.push_back(person.record_at(fruits[f], static_cast<int>(f), seed));
+  return truth;
 }
 
 std::string format_result_table(const EpisodeResult& r) {
@@ -494,6 +596,7 @@ std::string format_result_table(const EpisodeResult& r) {
   line("key orientation error", num(r.key_orientation_error) + " rad");
   line("workspace violation [m]", num(r.max_workspace_violation));
   line("tracking error [m]", num(r.max_tracking_error));
+  line("executed key pose error", num(r.exec_key_position_error) + " m, " + num(r.exec_key_orientation_error) + " rad");
   line("collisions", std::to_string(r.n_collisions));
   line("extrapolated", r.extrapolated ? "yes" : "no");
   line("time [ms]", "plan " + num(r.plan_ms) + ", IK " + num(r.ik_ms) + ", sim " + num(r.sim_ms) +
@@ -520,6 +623,8 @@ std::string format_result_json(const EpisodeResult& r) {
   j["key_orientation_error"] = r.key_orientation_error;
   j["max_workspace_violation"] = r.max_workspace_violation;
   j["max_tracking_error"] = r.max_tracking_error;
+  j["exec_key_position_error"] = r.exec_key_position_error;
+  j["exec_key_orientation_error"] = r.exec_key_orientation_error;
   j["n_collisions"] = r.n_collisions;
   j["extrapolated"] = r.extrapolated;
   j["demos_used"] = r.plan.demos_used;

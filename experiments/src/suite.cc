@@ -1,13 +1,18 @@
 #include "furrow/experiments/suite.h"
 
+#include <fcntl.h>
 #include <mujoco/mujoco.h>
+#include <sys/file.h>
+#include <sys/resource.h>
 #include <sys/utsname.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -23,57 +28,26 @@
 #include "furrow/experiments/task_yaml.h"
 #include "furrow/experiments/yaml_reader.h"
 #include "furrow/planner/error.h"
-#include "furrow/planner/stats.h"
 #include "furrow/sim/model.h"
+#include "suite_results.h"
 
 namespace furrow::suite {
 namespace {
 
-constexpr int kGridSize = 25;            // the paper's 5 x 5 targets, session 1's k = 1..25
-constexpr double kSessionOneSr = 90.0;   // M_i: the smallest k with SR above this [%]
-constexpr double kAlpha = 0.05;          // Bonferroni: p < alpha / N_c
+using detail::kGridSize;
+using Clock = std::chrono::steady_clock;
 
 std::string row(const Episode& e, const episode::EpisodeResult& r) {
   const auto f = io::format_double;
-  std::string s = std::to_string(e.session) + "," + e.task + "," + e.spec.method + "," +
-                  std::to_string(e.spec.db_size) + "," + (e.spec.workspace_guard ? "1" : "0") + "," +
-                  std::to_string(e.seed) + "," + std::to_string(e.target) + "," + f(r.target.x()) + "," +
-                  f(r.target.y()) + "," + f(r.target.z()) + "," + (r.success ? "1" : "0") + "," +
-                  (r.paper_success ? "1" : "0") + "," + r.reason + "," + f(r.npe) + "," + f(r.hli) + "," +
-                  f(r.key_position_error) + "," + f(r.key_orientation_error) + "," +
-                  f(r.max_workspace_violation) + "," + f(r.max_tracking_error) + "," +
-                  std::to_string(r.n_collisions) + "," + (r.extrapolated ? "1" : "0") + "," +
-                  std::to_string(r.n_warnings);
-  return s;
-}
-
-/// A parsed row of episodes.csv (the fields the summary needs).
-struct Row {
-  std::string text;  ///< the row as written
-  int session = 0, db_size = 0, target = 0;
-  std::string task, method;
-  bool guard = false, success = false, paper_success = false;
-  std::uint64_t seed = 0;
-  double npe = 0.0, hli = 0.0;
-};
-
-Row parse_row(const std::string& text) {
-  const std::vector<std::string> c = io::split(text, ',');
-  if (c.size() < 22) throw Error("journal: malformed row '" + text + "'");
-  Row r;
-  r.text = text;
-  r.session = std::stoi(c[0]);
-  r.task = c[1];
-  r.method = c[2];
-  r.db_size = std::stoi(c[3]);
-  r.guard = c[4] == "1";
-  r.seed = std::stoull(c[5]);
-  r.target = std::stoi(c[6]);
-  r.success = c[10] == "1";
-  r.paper_success = c[11] == "1";
-  r.npe = std::stod(c[13]);
-  r.hli = std::stod(c[14]);
-  return r;
+  const auto b = [](bool v) { return v ? "1" : "0"; };
+  std::ostringstream s;
+  s << e.session << ',' << e.task << ',' << e.spec.method << ',' << e.spec.db_size << ',' << b(e.spec.workspace_guard)
+    << ',' << e.seed << ',' << e.target << ',' << f(r.target.x()) << ',' << f(r.target.y()) << ',' << f(r.target.z())
+    << ',' << b(r.success) << ',' << b(r.paper_success) << ',' << r.reason << ',' << f(r.npe) << ',' << f(r.hli)
+    << ',' << f(r.key_position_error) << ',' << f(r.key_orientation_error) << ',' << f(r.exec_key_position_error)
+    << ',' << f(r.exec_key_orientation_error) << ',' << f(r.max_workspace_violation) << ','
+    << f(r.max_tracking_error) << ',' << r.n_collisions << ',' << b(r.extrapolated) << ',' << r.n_warnings;
+  return s.str();
 }
 
 /// index -> row, from a journal; a cut last line (no newline) is dropped.
@@ -99,71 +73,6 @@ void repair_journal(const std::string& path, const std::map<long, std::string>& 
   std::string text;
   for (const auto& [i, r] : rows) text += std::to_string(i) + "," + r + "\n";
   io::write_file_atomically(path, text);
-}
-
-/// report.md: furrow's headline figures beside the paper's (Sec. IV.C).
-std::string report_markdown(const SuiteSpec& suite, const nlohmann::json& summary) {
-  std::string md = "# furrow report: suite `" + suite.name + "`\n\n";
-  md += std::to_string(summary.value("episodes", 0)) + " episodes (" + std::to_string(summary.value("episodes_run", 0)) +
-        " run, the rest derived). Numbers: `summary.json`; every episode: `episodes.csv`.\n\n";
-  char buf[256];
-  if (summary.contains("M_i")) {
-    // the paper's Sec. IV.C: H 5, D 9, S 4, I 6 demonstrations (24 in total)
-    const std::map<std::string, int> paper = {{"harvesting", 5}, {"digging", 9}, {"seeding", 4}, {"irrigation", 6}};
-    md += "## Session 1: demonstrations needed for SR > 90 % (M_i)\n\n| task | paper | furrow |\n|---|---|---|\n";
-    for (const auto& [task, by_guard] : summary.at("M_i").items()) {
-      const auto it = paper.find(task);
-      std::snprintf(buf, sizeof(buf), "| %s | %s | %d |\n", task.c_str(),
-                    it == paper.end() ? "-" : std::to_string(it->second).c_str(),
-                    by_guard.value("no_guard", by_guard.begin()->get<int>()));
-      md += buf;
-    }
-    md += "\nfurrow's M_i of 25 means no database size reached SR > 90 %.\n\n";
-  }
-  if (summary.contains("sessions") && summary.at("sessions").contains("2")) {
-    md += "## Session 2: success rate per method [%] (furrow; the paper: proposed-2 > 90 % on every task, mean "
-          "95.6 %; conventional-1 about 52 % on digging and seeding; conventional-db > 90 %)\n\n";
-    const auto& s2 = summary.at("sessions").at("2");
-    std::vector<std::string> methods;
-    for (const auto& [task, ms] : s2.items()) {
-      for (const auto& [m, g] : ms.items()) {
-        if (std::find(methods.begin(), methods.end(), m) == methods.end()) methods.push_back(m);
-      }
-    }
-    md += "| task |";
-    for (const std::string& m : methods) md += " " + m + " |";
-    md += "\n|---|";
-    for (size_t i = 0; i < methods.size(); ++i) md += "---|";
-    md += "\n";
-    for (const auto& [task, ms] : s2.items()) {
-      md += "| " + task + " |";
-      for (const std::string& m : methods) {
-        if (ms.contains(m)) {
-          std::snprintf(buf, sizeof(buf), " %.0f (paper rule %.0f) |", ms.at(m).at("sr").get<double>(),
-                        ms.at(m).at("paper_sr").get<double>());
-          md += buf;
-        } else {
-          md += " - |";
-        }
-      }
-      md += "\n";
-    }
-    md += "\n\"paper rule\": the paper's own success criterion, every planned sample inside the workspace box.\n\n";
-  }
-  if (summary.contains("max_npe")) {
-    md += "## Largest NPE per method (the paper: conventional-1 0.32, conventional-db 0.09, proposed-2 0.16)\n\n"
-          "| task | method | max NPE |\n|---|---|---|\n";
-    for (const auto& [task, ms] : summary.at("max_npe").items()) {
-      for (const auto& [m, v] : ms.items()) {
-        std::snprintf(buf, sizeof(buf), "| %s | %s | %.3f |\n", task.c_str(), m.c_str(), v.get<double>());
-        md += buf;
-      }
-    }
-    md += "\n";
-  }
-  md += "Not in this report yet: session 3 (the plant), the paper's Figs. 8-11 as plots, and the written "
-        "comparison of why furrow differs from the paper.\n";
-  return md;
 }
 
 using Clock = std::chrono::steady_clock;
@@ -199,138 +108,11 @@ void write_manifest(const SuiteSpec& suite, const RunOptions& o, double wall_s, 
   m["gl_renderer"] = "none: this run renders nothing";
   m["episodes_run"] = episodes_run;
   m["wall_time_s"] = wall_s;
+  m["episodes_per_second"] = wall_s > 0.0 ? episodes_run / wall_s : 0.0;
+  struct rusage usage {};
+  ::getrusage(RUSAGE_SELF, &usage);
+  m["peak_memory_mb"] = static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
   io::write_file_atomically(o.out + "/manifest.json", m.dump(2) + "\n");
-}
-
-std::string label(const std::string& method, int db_size, bool guard) {
-  episode::MethodSpec s;
-  s.method = method;
-  s.db_size = db_size;
-  s.workspace_guard = guard;
-  return s.label();
-}
-
-/// episodes.csv and summary.json from a whole journal.
-void write_results(const SuiteSpec& suite, const std::vector<Episode>& episodes,
-                   const std::map<long, std::string>& journal, const std::string& out) {
-  std::vector<Row> rows;
-  for (const auto& [i, text] : journal) rows.push_back(parse_row(text));
-
-  // M_i per (task, seed, guard) from session 1, then session 2's conventional-db rows
-  nlohmann::json summary;
-  summary["suite"] = suite.name;
-  std::map<std::tuple<std::string, std::uint64_t, bool>, int> m_i;
-  for (const Row& r : rows) {
-    if (r.session != 1) continue;
-    m_i.emplace(std::make_tuple(r.task, r.seed, r.guard), kGridSize);
-  }
-  for (auto& [key, m] : m_i) {
-    for (int k = 1; k <= kGridSize; ++k) {
-      int n = 0, ok = 0;
-      for (const Row& r : rows) {
-        if (r.session == 1 && std::make_tuple(r.task, r.seed, r.guard) == key && r.db_size == k) {
-          ++n;
-          ok += r.success;
-        }
-      }
-      if (n > 0 && 100.0 * ok / n > kSessionOneSr) {
-        m = k;
-        break;
-      }
-    }
-    summary["M_i"][std::get<0>(key)][std::get<2>(key) ? "guard" : "no_guard"] = m;
-  }
-  const bool session_two = std::find(suite.sessions.begin(), suite.sessions.end(), 2) != suite.sessions.end();
-  std::vector<Row> derived;
-  if (session_two) {
-    for (const Row& r : rows) {
-      const auto it = m_i.find(std::make_tuple(r.task, r.seed, r.guard));
-      if (r.session == 1 && it != m_i.end() && r.db_size == it->second) {
-        Row d = r;
-        d.session = 2;
-        d.text = "2" + r.text.substr(r.text.find(','));
-        derived.push_back(d);
-      }
-    }
-  }
-  rows.insert(rows.end(), derived.begin(), derived.end());
-
-  std::string csv = csv_header() + "\n";
-  for (const Row& r : rows) csv += r.text + "\n";
-  io::write_file_atomically(out + "/episodes.csv", csv);
-
-  // per session, task, method: SR, paper SR, NPE and HLI mean and SD, DBT
-  std::map<std::string, std::vector<const Row*>> groups;
-  for (const Row& r : rows) {
-    groups[std::to_string(r.session) + "/" + r.task + "/" + label(r.method, r.db_size, r.guard)].push_back(&r);
-  }
-  for (const auto& [key, group] : groups) {
-    std::vector<double> npe, hli;
-    int ok = 0, paper = 0;
-    for (const Row* r : group) {
-      ok += r->success;
-      paper += r->paper_success;
-      if (std::isfinite(r->npe)) npe.push_back(r->npe);
-      if (std::isfinite(r->hli)) hli.push_back(r->hli);
-    }
-    const std::vector<std::string> k = io::split(key, '/');
-    nlohmann::json g;
-    g["n"] = group.size();
-    g["sr"] = 100.0 * ok / static_cast<double>(group.size());
-    g["paper_sr"] = 100.0 * paper / static_cast<double>(group.size());
-    const auto moments = [](const std::vector<double>& v) {
-      return nlohmann::json{{"mean", v.empty() ? NAN : stats::mean(v)},
-                            {"sd", v.size() < 2 ? NAN : stats::standard_deviation(v)}};
-    };
-    g["npe"] = moments(npe);
-    g["hli"] = moments(hli);
-    const Row& first = *group.front();
-    const int n_demos = first.method == "proposed-2" ? 2
-                        : (first.method == "conventional-db" || first.method == "interp-n") ? first.db_size
-                                                                                            : 1;
-    g["dbt_minutes"] = n_demos * suite.dbt_minutes_per_demo;
-    summary["sessions"][k[0]][k[1]][k[2] + (k.size() > 3 ? "/" + k[3] : "")] = g;
-  }
-
-  // session 2: pairwise Wilcoxon signed-rank tests on NPE, paired by target, Bonferroni
-  for (const std::string& task : suite.tasks) {
-    for (bool guard : suite.guards) {
-      std::map<std::string, std::map<int, double>> by_method;
-      for (const Row& r : rows) {
-        if (r.session == 2 && r.task == task && r.guard == guard) by_method[label(r.method, r.db_size, false)][r.target] = r.npe;
-      }
-      std::vector<std::string> names;
-      for (const auto& [m, v] : by_method) names.push_back(m);
-      const int n_c = static_cast<int>(names.size() * (names.size() - 1) / 2);
-      for (size_t a = 0; a < names.size(); ++a) {
-        for (size_t b = a + 1; b < names.size(); ++b) {
-          std::vector<double> x, y;
-          for (const auto& [t, v] : by_method[names[a]]) {
-            const auto it = by_method[names[b]].find(t);
-            if (it != by_method[names[b]].end() && std::isfinite(v) && std::isfinite(it->second)) {
-              x.push_back(v);
-              y.push_back(it->second);
-            }
-          }
-          const stats::WilcoxonResult w = stats::wilcoxon_signed_rank(x, y);
-          summary["wilcoxon_npe"][task][guard ? "guard" : "no_guard"][names[a] + " vs " + names[b]] = {
-              {"p", w.p_value}, {"n", w.n_eff}, {"method", stats::to_string(w.method)},
-              {"bonferroni_threshold", stats::bonferroni_threshold(kAlpha, std::max(n_c, 1))},
-              {"significant", stats::bonferroni_significant(w.p_value, kAlpha, std::max(n_c, 1))}};
-        }
-      }
-    }
-  }
-  summary["episodes"] = rows.size();
-  summary["episodes_run"] = episodes.size();
-  // the largest NPE per session-2 method and task (the paper quotes maxima)
-  for (const Row& r : rows) {
-    if (r.session != 2 || !std::isfinite(r.npe)) continue;
-    nlohmann::json& m = summary["max_npe"][r.task][label(r.method, r.db_size, r.guard)];
-    if (m.is_null() || r.npe > m.get<double>()) m = r.npe;
-  }
-  io::write_file_atomically(out + "/summary.json", summary.dump(2) + "\n");
-  io::write_file_atomically(out + "/report.md", report_markdown(suite, summary));
 }
 
 }  // namespace
@@ -338,7 +120,7 @@ void write_results(const SuiteSpec& suite, const std::vector<Episode>& episodes,
 std::string csv_header() {
   return "session,task,method,db_size,workspace_guard,demo_seed,target_id,target_x,target_y,target_z,"
          "success,paper_success,reason,npe,hli,key_position_error,key_orientation_error,"
-         "max_workspace_violation,max_tracking_error,n_collisions,extrapolated,n_warnings";
+         "exec_key_position_error,exec_key_orientation_error,max_workspace_violation,max_tracking_error,n_collisions,extrapolated,n_warnings";
 }
 
 SuiteSpec load_suite(const std::string& name_or_path) {
@@ -352,7 +134,7 @@ SuiteSpec load_suite(const std::string& name_or_path) {
   const io::YamlReader r(path);
   const YAML::Node& root = r.root();
   r.check_keys(root, "", {"suite", "sessions", "tasks", "targets", "demo_seeds", "workspace_guard",
-                          "methods", "dbt_minutes_per_demo"});
+                          "methods", "dbt_minutes_per_demo", "render"});
   SuiteSpec s;
   s.source = path;
   s.name = r.string(r.child(root, "", "suite"), "suite");
@@ -363,7 +145,7 @@ SuiteSpec load_suite(const std::string& name_or_path) {
   };
   for (const YAML::Node& n : list("sessions")) {
     const int v = r.integer(n, "sessions");
-    if (v != 1 && v != 2) r.fail(n, "sessions", "expected 1 or 2, got " + n.Scalar());
+    if (v < 1 || v > 3) r.fail(n, "sessions", "expected 1, 2 or 3, got " + n.Scalar());
     s.sessions.push_back(v);
   }
   const std::vector<std::string> known = io::task_names();
@@ -405,6 +187,12 @@ SuiteSpec load_suite(const std::string& name_or_path) {
     s.methods.push_back(m);
   }
   if (root["dbt_minutes_per_demo"]) s.dbt_minutes_per_demo = r.number(root["dbt_minutes_per_demo"], "dbt_minutes_per_demo");
+  if (root["render"]) {
+    s.render = r.string(root["render"], "render");
+    if (s.render != "none" && s.render != "failures" && s.render != "sample" && s.render != "all") {
+      r.fail(root["render"], "render", "expected none, failures, sample or all, got '" + s.render + "'");
+    }
+  }
   return s;
 }
 
@@ -415,21 +203,27 @@ std::vector<Episode> enumerate(const SuiteSpec& suite) {
   }
   std::vector<Episode> out;
   for (int session : suite.sessions) {
-    for (const std::string& task : suite.tasks) {
+    for (const std::string& task : session == 3 ? std::vector<std::string>{"harvesting"} : suite.tasks) {
       for (std::uint64_t seed : suite.demo_seeds) {
         for (bool guard : suite.guards) {
+          if (session == 3 && task != "harvesting") continue;  // the plant: harvesting only
           std::vector<episode::MethodSpec> specs;
           if (session == 1) {
             for (int k = 1; k <= kGridSize; ++k) specs.push_back({"conventional-db", k, guard, 50});
           } else {
             for (episode::MethodSpec m : suite.methods) {
-              if (m.method == "conventional-db" && m.db_size == 0) continue;  // derived from session 1
+              // session 2 derives conventional-db at M_i from session 1; session 3 skips it
+              if (m.method == "conventional-db" && m.db_size == 0) continue;
               m.workspace_guard = guard;
               specs.push_back(m);
             }
           }
           for (const episode::MethodSpec& spec : specs) {
-            for (int t : targets) out.push_back({session, task, spec, seed, t});
+            if (session == 3) {
+              for (int fruit = 0; fruit < episode::kPlantFruits; ++fruit) out.push_back({session, task, spec, seed, fruit});
+            } else {
+              for (int t : targets) out.push_back({session, task, spec, seed, t});
+            }
           }
         }
       }
@@ -438,26 +232,139 @@ std::vector<Episode> enumerate(const SuiteSpec& suite) {
   return out;
 }
 
-int run(const SuiteSpec& suite, const RunOptions& o) {
+
+namespace {
+
+/// Set by SIGINT: the workers finish the episode in hand, then stop.
+std::atomic<bool> g_interrupted{false};
+
+extern "C" void on_sigint(int) {
+  g_interrupted = true;
+  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C kills at once (the journal is still whole)
+}
+
+/// DIR/.lock, held (flock) while a run or a merge writes into DIR: a second one refuses.
+class OutputLock {
+ public:
+  explicit OutputLock(const std::string& dir) : path_(dir + "/.lock") {
+    fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw Error(path_ + ": cannot create the lock file (" + std::strerror(errno) + ")");
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      char pid[32] = {0};
+      const ssize_t n = ::pread(fd_, pid, sizeof(pid) - 1, 0);
+      ::close(fd_);
+      throw Error(dir + ": locked by another furrow run (pid " + (n > 0 ? std::string(pid, size_t(n)) : "unknown") +
+                  ", lock file " + path_ + "); wait for it, or use another --out");
+    }
+    const std::string pid = std::to_string(::getpid());
+    if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, pid.data(), pid.size(), 0) < 0) {
+      // the lock holds without the pid; only the message of a refused run is poorer
+    }
+  }
+  ~OutputLock() {
+    ::flock(fd_, LOCK_UN);
+    ::close(fd_);
+  }
+  OutputLock(const OutputLock&) = delete;
+  OutputLock& operator=(const OutputLock&) = delete;
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+};
+
+std::string format_duration(double s) {
+  char buf[32];
+  if (!std::isfinite(s) || s < 0) return "?";
+  const long t = std::lround(s);
+  if (t >= 3600) std::snprintf(buf, sizeof(buf), "%ldh%02ldm", t / 3600, t / 60 % 60);
+  else if (t >= 60) std::snprintf(buf, sizeof(buf), "%ldm%02lds", t / 60, t % 60);
+  else std::snprintf(buf, sizeof(buf), "%lds", t);
+  return buf;
+}
+
+/// Progress on stderr: a bar redrawn in place on a terminal, plain lines (every 5 % or 10 s)
+/// otherwise. Not thread-safe: call under the journal's mutex.
+class Progress {
+ public:
+  Progress(std::string name, size_t total, bool tty) : name_(std::move(name)), total_(total), tty_(tty) {}
+
+  void episode_done(bool success) {
+    ++done_;
+    failures_ += !success;
+    const double t = seconds();
+    const bool last = done_ == total_;
+    if (tty_) {
+      if (last || t - drawn_ >= 0.2) draw(t, "\r");
+      if (last) std::fputc('\n', stderr);
+    } else if (last || done_ * 20 / std::max<size_t>(total_, 1) != (done_ - 1) * 20 / std::max<size_t>(total_, 1) ||
+               t - drawn_ >= 10.0) {
+      draw(t, "");
+      std::fputc('\n', stderr);
+    }
+  }
+
+  double seconds() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+ private:
+  void draw(double t, const char* prefix) {
+    drawn_ = t;
+    const double rate = t > 0.0 ? done_ / t : 0.0;
+    const double eta = rate > 0.0 ? (total_ - done_) / rate : NAN;
+    constexpr int kWidth = 28;
+    const int filled = total_ ? static_cast<int>(kWidth * done_ / total_) : kWidth;
+    std::string bar = tty_ ? "[" + std::string(size_t(filled), '#') + std::string(size_t(kWidth - filled), '.') + "] " : "";
+    std::fprintf(stderr, "%sfurrow run %s: %s%zu/%zu episodes, %.1f/s, ETA %s, %zu failed", prefix, name_.c_str(),
+                 bar.c_str(), done_, total_, rate, format_duration(eta).c_str(), failures_);
+    if (tty_) std::fputs("\033[K", stderr);  // clear the rest of the line
+    std::fflush(stderr);
+  }
+
+  std::string name_;
+  size_t total_ = 0, done_ = 0, failures_ = 0;
+  bool tty_ = false;
+  Clock::time_point start_ = Clock::now();
+  double drawn_ = -1e9;
+};
+
+/// Writes a journal's results (episodes.csv, summary.json, report.md, plots/) into `out`.
+void write_results(const SuiteSpec& suite, const std::map<long, std::string>& journal, const std::string& out) {
+  const detail::Results results = detail::summarize(suite, journal);
+  std::string csv = csv_header() + "\n";
+  for (const detail::Row& r : results.rows) csv += r.text + "\n";
+  io::write_file_atomically(out + "/episodes.csv", csv);
+  io::write_file_atomically(out + "/summary.json", results.summary.dump(2) + "\n");
+  const std::vector<std::string> plots = detail::write_plots(suite, results, out);
+  io::write_file_atomically(out + "/report.md", detail::report_markdown(suite, results.summary, plots));
+}
+
+/// The suite file's text, kept beside its results (merge and report read it back).
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot read (" + std::strerror(errno) + ")");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+RunStats run(const SuiteSpec& suite, const RunOptions& o) {
   const Clock::time_point started = Clock::now();
   if (o.shards < 1 || o.shard < 1 || o.shard > o.shards) {
     throw Error("--shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards) + ": expected I/N with 1 <= I <= N");
   }
   std::error_code ec;
   std::filesystem::create_directories(o.out, ec);
-  if (ec) throw Error(o.out + ": cannot create the folder (" + ec.message() + ")");
+  if (ec) throw Error(o.out + ": cannot create the output folder (" + ec.message() + ")");
+  const OutputLock lock(o.out);
   const std::string journal_path = o.out + "/journal.csv";
   if (!o.resume && std::filesystem::exists(journal_path)) {
     throw Error(journal_path + ": a journal is already there; use --resume to go on, or another --out");
   }
   std::map<long, std::string> done = read_journal(journal_path);
   repair_journal(journal_path, done);
-  {
-    std::ifstream src(suite.source, std::ios::binary);
-    std::stringstream text;
-    text << src.rdbuf();
-    io::write_file_atomically(o.out + "/suite.yaml", text.str());
-  }
+  io::write_file_atomically(o.out + "/suite.yaml", read_text(suite.source));
 
   const std::vector<Episode> episodes = enumerate(suite);
   std::vector<long> todo;
@@ -465,19 +372,33 @@ int run(const SuiteSpec& suite, const RunOptions& o) {
     if (i % o.shards == o.shard - 1 && !done.count(i)) todo.push_back(i);
   }
 
-  // shared, read-only: tasks, models, demonstrations (recorded before the workers start)
+  // shared, read-only: tasks, models, demonstrations (recorded before the workers start).
+  // Session 3 runs harvesting's demonstrations (recorded in the lab) on the plant scene.
   const kinematics::Chain chain = io::load_tiago_chain();
-  std::map<std::string, sim::TaskSpec> tasks;
-  std::map<std::string, sim::ModelPtr> models;
-  std::map<std::pair<std::string, std::uint64_t>, std::vector<sim::Demonstration>> demos;
+  struct Setting {
+    sim::TaskSpec task;
+    sim::ModelPtr model;
+    std::map<std::uint64_t, std::vector<sim::Demonstration>> demos;   // by seed
+    std::map<std::uint64_t, std::vector<sim::Demonstration>> truth;   // session 3: at the fruits
+    std::vector<Eigen::Vector3d> fruits;
+    std::map<std::uint64_t, std::shared_ptr<episode::OutcomeCache>> outcomes;  // by seed, for every worker
+  };
+  std::map<std::pair<std::string, bool>, Setting> settings;  // (task, on the plant)
   for (long i : todo) {
-    const Episode& e = episodes[i];
-    if (!tasks.count(e.task)) {
-      tasks[e.task] = io::load_task_by_name(e.task);
-      models[e.task] = sim::load_model(tasks[e.task].scene);
+    const Episode& e = episodes[static_cast<size_t>(i)];
+    const bool plant = e.session == 3;
+    Setting& s = settings[{e.task, plant}];
+    if (!s.model) {
+      s.task = io::load_task_by_name(e.task);
+      if (plant) s.task = episode::plant_task(s.task);
+      s.model = sim::load_model(s.task.scene);
+      if (plant) s.fruits = episode::plant_fruits(s.model, s.task.scene);
     }
-    const auto key = std::make_pair(e.task, e.seed);
-    if (!demos.count(key)) demos[key] = io::record_task_demos(tasks[e.task], chain, e.seed);
+    if (!s.demos.count(e.seed)) {
+      s.demos[e.seed] = io::record_task_demos(s.task, chain, e.seed);
+      if (plant) s.truth[e.seed] = episode::plant_truth(s.task, chain, s.fruits, e.seed);
+      s.outcomes[e.seed] = episode::make_outcome_cache();
+    }
   }
 
   FILE* journal = std::fopen(journal_path.c_str(), "ab");
@@ -485,34 +406,42 @@ int run(const SuiteSpec& suite, const RunOptions& o) {
   std::FILE* timings = std::fopen((o.out + "/timings.csv").c_str(), "ab");
   std::mutex io_mutex;
   std::atomic<size_t> next{0};
-  std::atomic<int> finished{0};
+  RunStats stats;
   std::string failure;
-  const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  Progress progress(suite.name, todo.size(), o.progress_tty);
+  g_interrupted = false;
+  const auto previous_handler = std::signal(SIGINT, on_sigint);
+  const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const auto worker = [&]() {
-    std::map<std::pair<std::string, std::uint64_t>, std::unique_ptr<episode::EpisodeRunner>> runners;
+    std::map<std::tuple<std::string, std::uint64_t, bool>, std::unique_ptr<episode::EpisodeRunner>> runners;
     try {
-      for (size_t j = next++; j < todo.size(); j = next++) {
+      for (size_t j = next++; j < todo.size() && !g_interrupted; j = next++) {
         const long i = todo[j];
-        const Episode& e = episodes[i];
-        auto& runner = runners[{e.task, e.seed}];
+        const Episode& e = episodes[static_cast<size_t>(i)];
+        const bool plant = e.session == 3;
+        const Setting& s = settings.at({e.task, plant});
+        auto& runner = runners[{e.task, e.seed, plant}];
         if (!runner) {
-          runner = std::make_unique<episode::EpisodeRunner>(tasks.at(e.task), chain, demos.at({e.task, e.seed}),
-                                                            models.at(e.task));
-          runner->cache_outcomes(true);
+          runner = std::make_unique<episode::EpisodeRunner>(s.task, chain, s.demos.at(e.seed), s.model);
+          runner->share_outcomes(s.outcomes.at(e.seed));
         }
-        const episode::EpisodeResult r = runner->run(e.spec, e.target);
+        const episode::EpisodeResult r =
+            plant ? runner->run_at(e.spec, s.fruits[size_t(e.target)], e.target, s.truth.at(e.seed)[size_t(e.target)])
+                  : runner->run(e.spec, e.target);
         const std::string line = std::to_string(i) + "," + row(e, r) + "\n";
         std::lock_guard<std::mutex> lock(io_mutex);
-        std::fputs(line.c_str(), journal);
-        std::fflush(journal);
+        if (std::fputs(line.c_str(), journal) < 0 || std::fflush(journal) != 0) {
+          throw Error(journal_path + ": cannot write episode " + std::to_string(i) + " (" + std::strerror(errno) +
+                      "); the episodes journaled before it are kept: free the space, then --resume");
+        }
         if (timings) {
-          std::fprintf(timings, "%ld,%.3f,%.3f,%.3f,%.3f\n", i, r.plan_ms, r.ik_ms, r.sim_ms, r.total_ms);
+          std::fprintf(timings, "%ld,%.3f,%.3f,%.3f,%.3f,%.3f\n", i, r.plan_ms, r.ik_ms, r.sim_ms,
+                       r.execution.physics_ms, r.total_ms);
           std::fflush(timings);
         }
-        const int n = ++finished;
-        if (n % 25 == 0 || n == static_cast<int>(todo.size())) {
-          std::fprintf(stderr, "furrow run %s: %d/%zu episodes\n", suite.name.c_str(), n, todo.size());
-        }
+        ++stats.ran;
+        stats.failed += !r.success;
+        progress.episode_done(r.success);
       }
     } catch (const std::exception& ex) {
       std::lock_guard<std::mutex> lock(io_mutex);
@@ -523,52 +452,18 @@ int run(const SuiteSpec& suite, const RunOptions& o) {
   std::vector<std::thread> threads;
   for (int t = 0; t < jobs; ++t) threads.emplace_back(worker);
   for (std::thread& t : threads) t.join();
+  std::signal(SIGINT, previous_handler);
   std::fclose(journal);
   if (timings) std::fclose(timings);
   if (!failure.empty()) throw Error(failure);
+  stats.interrupted = g_interrupted;
 
   done = read_journal(journal_path);
-  if (done.size() == episodes.size()) write_results(suite, episodes, done, o.out);
-  write_manifest(suite, o, std::chrono::duration<double>(Clock::now() - started).count(), finished);
-  return finished;
-}
-
-nlohmann::json baseline_from_summary(const std::string& summary_path) {
-  std::ifstream in(summary_path);
-  if (!in) throw Error(summary_path + ": cannot open file (" + std::strerror(errno) + ")");
-  const nlohmann::json summary = nlohmann::json::parse(in);
-  nlohmann::json baseline;
-  baseline["tolerance_episodes"] = 0;  // runs are deterministic on one machine
-  for (const auto& [task, methods] : summary.at("sessions").at("2").items()) {
-    for (const auto& [method, g] : methods.items()) {
-      baseline["sr"][task][method] = g.at("sr");
-      baseline["n"][task][method] = g.at("n");
-    }
-  }
-  return baseline;
-}
-
-std::string compare_with_baseline(const nlohmann::json& summary, const nlohmann::json& baseline) {
-  const int tolerance = baseline.value("tolerance_episodes", 0);
-  std::string table;
-  char line[160];
-  for (const auto& [task, methods] : baseline.at("sr").items()) {
-    for (const auto& [method, was] : methods.items()) {
-      const nlohmann::json* now = nullptr;
-      const auto& s2 = summary.at("sessions").at("2");
-      if (s2.contains(task) && s2.at(task).contains(method)) now = &s2.at(task).at(method);
-      const double before = was.get<double>();
-      const double after = now ? now->at("sr").get<double>() : NAN;
-      const int n = baseline.at("n").at(task).at(method);
-      if (now && std::abs(after - before) <= 100.0 * tolerance / n + 1e-9) continue;
-      std::snprintf(line, sizeof(line), "%-12s %-22s %9.1f %9.1f %+9.1f\n", task.c_str(), method.c_str(), before,
-                    after, after - before);
-      table += line;
-    }
-  }
-  if (table.empty()) return "";
-  std::snprintf(line, sizeof(line), "%-12s %-22s %9s %9s %9s\n", "task", "method", "baseline", "now", "delta");
-  return std::string(line) + table;
+  stats.complete = done.size() == episodes.size();
+  if (stats.complete) write_results(suite, done, o.out);
+  stats.wall_s = std::chrono::duration<double>(Clock::now() - started).count();
+  write_manifest(suite, o, stats.wall_s, stats.ran);
+  return stats;
 }
 
 void merge(const SuiteSpec& suite, const std::vector<std::string>& dirs, const std::string& out) {
@@ -583,8 +478,23 @@ void merge(const SuiteSpec& suite, const std::vector<std::string>& dirs, const s
   }
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
+  if (ec) throw Error(out + ": cannot create the output folder (" + ec.message() + ")");
+  const OutputLock lock(out);
+  io::write_file_atomically(out + "/suite.yaml", read_text(suite.source));
   repair_journal(out + "/journal.csv", all);
-  write_results(suite, episodes, all, out);
+  write_results(suite, all, out);
+}
+
+void report(const std::string& dir) {
+  const SuiteSpec suite = load_suite(dir + "/suite.yaml");
+  const std::map<long, std::string> journal = read_journal(dir + "/journal.csv");
+  const size_t n = enumerate(suite).size();
+  if (journal.size() != n) {
+    throw Error(dir + "/journal.csv: holds " + std::to_string(journal.size()) + " of the suite's " +
+                std::to_string(n) + " episodes; finish the run with --resume (or merge its shards) first");
+  }
+  const OutputLock lock(dir);
+  write_results(suite, journal, dir);
 }
 
 }  // namespace furrow::suite

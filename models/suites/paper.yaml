@@ -1,8 +1,9 @@
 # The paper's protocol (Sec. IV.B): session 1, conventional-db with 1..25 demonstrations over the
 # 25 targets of every task (M_i: the smallest database with SR > 90 %); session 2, every method
-# over the 25 targets, with and without the workspace guard (conventional-db at M_i demos).
+# over the 25 targets (conventional-db at M_i demos); session 3, harvesting on the plant scene at
+# its five fruits (every method with a fixed database). Each with and without the workspace guard.
 suite: paper
-sessions: [1, 2]
+sessions: [1, 2, 3]
 tasks: [harvesting, digging, seeding, irrigation]
 demo_seeds: [1]
 workspace_guard: [false, true]

@@ -1,15 +1,21 @@
-// Suite runner: determinism across jobs, shards and an interrupted-then-resumed run; session 1's
-// derived rows; bad suite files.
+// Suite runner: determinism across jobs, shards and an interrupted-then-resumed run (a cut
+// journal, Ctrl-C); session 1's derived rows; session 3 on the plant; the schema of every output;
+// `furrow report`; bad suite files.
 #include <gtest/gtest.h>
 
+#include <csignal>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+
+#include "furrow/experiments/csv.h"
+#include "furrow/experiments/suite.h"
 
 #include "test_util.h"
 
 namespace furrow {
 namespace {
 
+using testing::count_lines;
 using testing::read_file;
 using testing::run_furrow;
 using testing::ScratchDir;
@@ -61,6 +67,55 @@ TEST(Suite, AnInterruptedRunResumesToTheSameResult) {
   EXPECT_EQ(read_file(dir.file("cut/episodes.csv")), read_file(dir.file("full/episodes.csv")));
 }
 
+/// Every output of a whole run has its documented fields (suite.h).
+void expect_schema(const std::string& out, const nlohmann::json& summary) {
+  const std::string csv = read_file(out + "/episodes.csv");
+  const std::vector<std::string> lines = io::split(csv.substr(0, csv.size() - 1), '\n');
+  ASSERT_GE(lines.size(), 2u);
+  EXPECT_EQ(lines.front(), suite::csv_header());
+  const size_t fields = io::split(suite::csv_header(), ',').size();
+  for (const std::string& line : lines) EXPECT_EQ(io::split(line, ',').size(), fields) << line;
+  for (const char* key : {"suite", "episodes", "episodes_run", "sessions", "wilcoxon_npe", "wilcoxon_hli", "max_npe"}) {
+    EXPECT_TRUE(summary.contains(key)) << key;
+  }
+  for (const auto& [session, tasks] : summary.at("sessions").items()) {
+    for (const auto& [task, methods] : tasks.items()) {
+      for (const auto& [method, g] : methods.items()) {
+        for (const char* key : {"n", "sr", "paper_sr", "npe", "hli", "grasp_position_error",
+                                "grasp_orientation_error", "dbt_minutes", "failures"}) {
+          EXPECT_TRUE(g.contains(key)) << session << "/" << task << "/" << method << ": " << key;
+        }
+        EXPECT_TRUE(g.at("npe").contains("mean") && g.at("npe").contains("sd"));
+      }
+    }
+  }
+  for (const auto& [task, by_guard] : summary.at("wilcoxon_npe").items()) {
+    for (const auto& [guard, pairs] : by_guard.items()) {
+      for (const auto& [pair, w] : pairs.items()) {
+        for (const char* key : {"p", "n", "method", "bonferroni_threshold", "significant"}) {
+          EXPECT_TRUE(w.contains(key)) << pair << ": " << key;
+        }
+      }
+    }
+  }
+  const nlohmann::json manifest = nlohmann::json::parse(read_file(out + "/manifest.json"));
+  for (const char* key : {"suite", "demo_seeds", "git_revision", "versions", "machine", "gl_renderer", "wall_time_s",
+                          "episodes_per_second", "peak_memory_mb"}) {
+    EXPECT_TRUE(manifest.contains(key)) << key;
+  }
+  EXPECT_TRUE(manifest.at("versions").contains("mujoco"));
+  // report.md links only to plots that exist, and each is a PNG
+  const std::string report = read_file(out + "/report.md");
+  size_t at = 0, links = 0;
+  while ((at = report.find("](plots/", at)) != std::string::npos) {
+    const std::string png = report.substr(at + 2, report.find(')', at) - at - 2);
+    EXPECT_EQ(read_file(out + "/" + png).substr(1, 3), "PNG") << png;
+    ++links;
+    ++at;
+  }
+  EXPECT_GE(links, 1u) << report;
+}
+
 TEST(Suite, SessionTwoConventionalDbRowsAreSessionOneRowsAtMi) {
   const ScratchDir dir;
   const std::string suite = dir.write("s1.yaml", R"(suite: s1
@@ -75,6 +130,7 @@ methods:
   const auto r = run_furrow("run " + suite + " --out " + dir.file("out"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json summary = nlohmann::json::parse(read_file(dir.file("out/summary.json")));
+  expect_schema(dir.file("out"), summary);
   const int m = summary.at("M_i").at("irrigation").at("no_guard");
   EXPECT_GE(m, 1);
   EXPECT_LE(m, 25);
@@ -90,6 +146,85 @@ methods:
     ASSERT_NE(s2, std::string::npos) << tail;
     EXPECT_EQ(csv.substr(s1 + 2, csv.find('\n', s1 + 1) - s1 - 2), csv.substr(s2 + 2, csv.find('\n', s2 + 1) - s2 - 2));
   }
+}
+
+TEST(Suite, SessionThreeRunsOnThePlantAtItsFiveFruits) {
+  const ScratchDir dir;
+  const std::string suite = dir.write("plant.yaml", R"(suite: plant
+sessions: [3]
+tasks: [harvesting]
+demo_seeds: [1]
+workspace_guard: [false]
+methods:
+  - {method: proposed-2}
+)");
+  const auto r = run_furrow("run " + suite + " --out " + dir.file("out"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // the fruits of models/scenes/harvesting_plant.xml, in order
+  const double fruits[5][3] = {{0.60, -0.32, 0.78}, {0.63, -0.18, 0.86}, {0.58, -0.36, 0.96},
+                               {0.64, -0.26, 1.04}, {0.60, -0.12, 0.72}};
+  const std::string csv = read_file(dir.file("out/episodes.csv"));
+  const std::vector<std::string> lines = io::split(csv.substr(0, csv.size() - 1), '\n');
+  ASSERT_EQ(lines.size(), 1u + 5u);
+  for (int f = 0; f < 5; ++f) {
+    const std::vector<std::string> c = io::split(lines[size_t(f) + 1], ',');
+    EXPECT_EQ(c[0], "3");
+    EXPECT_EQ(c[1], "harvesting");
+    EXPECT_EQ(c[6], std::to_string(f));
+    for (int a = 0; a < 3; ++a) EXPECT_NEAR(std::stod(c[size_t(7 + a)]), fruits[f][a], 1e-12) << "fruit " << f;
+  }
+  const nlohmann::json summary = nlohmann::json::parse(read_file(dir.file("out/summary.json")));
+  const nlohmann::json& g = summary.at("sessions").at("3").at("harvesting").at("proposed-2");
+  EXPECT_EQ(g.at("n"), 5);
+  EXPECT_NE(read_file(dir.file("out/report.md")).find("## Session 3: harvesting on the plant"), std::string::npos);
+}
+
+TEST(Suite, CtrlCKeepsWhatFinishedAndResumeCompletesTheSameResult) {
+  const ScratchDir dir;
+  const std::string suite = dir.write("tiny.yaml", kTinySuite);
+  ASSERT_EQ(run_furrow("run " + suite + " --jobs 1 --out " + dir.file("full")).exit_code, 0);
+  const pid_t pid = testing::spawn_furrow({"run", suite, "--jobs", "1", "--out", dir.file("cut")}, dir.file("log"));
+  ASSERT_GT(pid, 0);
+  // interrupt once the first episode is journaled
+  constexpr double kTimeoutS = 120.0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(kTimeoutS);
+  while (count_lines(read_file(dir.file("cut/journal.csv"))) < 1 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ::kill(pid, SIGINT);
+  const int status = testing::wait_or_kill(pid, kTimeoutS);
+  ASSERT_TRUE(WIFEXITED(status)) << read_file(dir.file("log"));
+  EXPECT_EQ(WEXITSTATUS(status), 130) << read_file(dir.file("log"));
+  const long kept = count_lines(read_file(dir.file("cut/journal.csv")));
+  EXPECT_GE(kept, 1);
+  EXPECT_LT(kept, 6) << "Ctrl-C came after the first episode: the rest must not have run";
+  EXPECT_FALSE(std::filesystem::exists(dir.file("cut/episodes.csv")));
+  const auto resumed = run_furrow("run " + suite + " --resume --out " + dir.file("cut"));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("ran " + std::to_string(6 - kept) + " episode(s)"), std::string::npos) << resumed.output;
+  EXPECT_EQ(read_file(dir.file("cut/episodes.csv")), read_file(dir.file("full/episodes.csv")));
+}
+
+TEST(Suite, ReportRewritesTheResultsOfAFinishedRunAndRefusesAnUnfinishedOne) {
+  const ScratchDir dir;
+  const std::string suite = dir.write("tiny.yaml", kTinySuite);
+  const auto r = run_furrow("run " + suite + " --seed 2 --out " + dir.file("out"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("episodes, "), std::string::npos) << "progress lines: " << r.output;
+  const std::string csv = read_file(dir.file("out/episodes.csv"));
+  EXPECT_NE(csv.find("\n2,seeding,proposed-2,0,0,2,12,"), std::string::npos) << "--seed 2 is the demo_seed: " << csv;
+  const std::string summary = read_file(dir.file("out/summary.json"));
+  std::filesystem::remove(dir.file("out/summary.json"));
+  std::filesystem::remove(dir.file("out/episodes.csv"));
+  const auto again = run_furrow("report " + dir.file("out"));
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(read_file(dir.file("out/summary.json")), summary);
+  EXPECT_EQ(read_file(dir.file("out/episodes.csv")), csv);
+  // a shard alone is not a finished run
+  ASSERT_EQ(run_furrow("run " + suite + " --shard 1/2 --out " + dir.file("half")).exit_code, 0);
+  const auto refused = run_furrow("report " + dir.file("half"));
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.output.find("holds 3 of the suite's 6 episodes"), std::string::npos) << refused.output;
 }
 
 void expect_bad_suite(const std::string& yaml, const std::string& fragment) {
@@ -113,6 +248,10 @@ TEST(SuiteBadInput, UnknownKeyMissingTaskEmptyTargetsAndTooManyDemos) {
   std::string task = base;
   task.replace(task.find("[seeding]"), 9, "[weeding]");
   expect_bad_suite(task, "unknown task 'weeding'");
+  std::string session = base;
+  session.replace(session.find("sessions: [2]"), 13, "sessions: [4]");
+  expect_bad_suite(session, "key 'sessions': expected 1, 2 or 3, got 4");
+  expect_bad_suite(base + "render: sometimes\n", "key 'render': expected none, failures, sample or all, got 'sometimes'");
 }
 
 }  // namespace

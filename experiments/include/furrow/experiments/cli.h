@@ -22,8 +22,11 @@ void add_demos_command(CLI::App& app);
 /// `furrow plan` and `furrow episode`: one method at one target.
 void add_episode_commands(CLI::App& app);
 
-/// `furrow run`: the main job.
+/// `furrow run`: the main job; `furrow merge` and `furrow report`.
 void add_run_command(CLI::App& app);
+
+/// Thrown by a command that Ctrl-C stopped after keeping what finished: exit code 130.
+struct Interrupted {};
 
 /// Prints "furrow: warning: <text>" on stderr.
 void warn(const std::string& text);

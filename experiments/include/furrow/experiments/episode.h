@@ -26,7 +26,9 @@
 ///   goal         the task's goal was not met (executor.h)
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -96,6 +98,10 @@ struct EpisodeResult {
   double key_orientation_error = 0.0;  ///< [rad]
   double max_workspace_violation = 0.0;  ///< [m]
   double max_tracking_error = 0.0;       ///< [m]; 0 when not executed
+  /// The executed grasp frame at the plan's key sample against the task's nominal key pose at
+  /// the target (session 3's "error at grasp"); NaN when not executed that far.
+  double exec_key_position_error = NAN;     ///< [m]
+  double exec_key_orientation_error = NAN;  ///< [rad]
   int n_collisions = 0;
   bool extrapolated = false;
   int n_warnings = 0;
@@ -103,6 +109,10 @@ struct EpisodeResult {
   TaskPlan plan;                ///< the plan (not written to episodes.csv)
   sim::ExecutionResult execution;  ///< the run (empty when not executed)
 };
+
+/// The outcomes of distinct plans, shared by runners across threads (thread-safe).
+class OutcomeCache;
+std::shared_ptr<OutcomeCache> make_outcome_cache();
 
 /// Runs episodes of one task. Caches fitted demonstrations; not thread-safe: one per worker.
 class EpisodeRunner {
@@ -123,10 +133,12 @@ class EpisodeRunner {
   /// Plans, maps onto the robot, executes and judges the episode at grid target `target_id`.
   EpisodeResult run(const MethodSpec& spec, int target_id);
 
-  /// Remember the outcome (IK, execution, checks) of every distinct plan, so a plan already run
-  /// (the same bytes at the same target, e.g. conventional-db choosing the same demo for several
-  /// database sizes) is not run again. Cached results carry no execution trace. Off by default.
-  void cache_outcomes(bool on);
+  /// Look up (and store) the outcome of every plan in `cache`: a plan already run (the same
+  /// bytes at the same target, e.g. conventional-db choosing the same demo for several database
+  /// sizes, or a guard that clamps nothing) is not run again. Share one cache among the runners
+  /// of one task, scene and demonstration set only. Cached results carry no execution trace.
+  /// Null (the default): every plan is executed.
+  void share_outcomes(std::shared_ptr<OutcomeCache> cache);
 
   /// The same episode at any target position (session 3's fruits on the plant): `target_id`
   /// labels the result, `truth` is the demonstration at that target (NPE and key errors).
@@ -142,6 +154,17 @@ class EpisodeRunner {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+/// Session 3: the harvesting task on the plant scene (models/scenes/harvesting_plant.xml),
+/// planned from the lab's demonstrations, at the plant's five fruits.
+inline constexpr int kPlantFruits = 5;
+/// `harvesting` with the plant scene.
+sim::TaskSpec plant_task(const sim::TaskSpec& harvesting);
+/// The positions of the scene's free bodies fruit_0 .. fruit_4 [m]; furrow::Error if one is missing.
+std::vector<Eigen::Vector3d> plant_fruits(const sim::ModelPtr& model, const std::string& scene);
+/// The demonstrator at each fruit (NPE's reference there), labelled with the fruit's number.
+std::vector<sim::Demonstration> plant_truth(const sim::TaskSpec& task, const kinematics::Chain& chain,
+                                            const std::vector<Eigen::Vector3d>& fruits, std::uint64_t seed);
 
 /// NPE (Eq. 9, mean over segments, each plan segment resampled onto the recording's), HLI
 /// (Eq. 10) and the key-pose errors of `plan` against the recording `demo`, into `r`.

@@ -9,18 +9,27 @@
 ///      caches outcomes by plan) and the rows are not changed by it.
 ///   2  every other method of the suite over the targets; conventional-db's rows at M_i demos
 ///      (the smallest k with SR > 90 % in session 1; 25 if none) are session 1's rows at k = M_i.
-/// Both run for each workspace_guard setting of the suite.
+///   3  harvesting on the plant scene (models/scenes/harvesting_plant.xml): every method of the
+///      suite with a fixed database (conventional-db at M_i is session 2's alone), planned from
+///      the lab's demonstrations, at the five fruits fruit_0..4 (target_id = the fruit's
+///      number); the NPE reference is the demonstrator at that fruit. Its figures are the
+///      executed grasp frame's position and orientation error at the grasp (exec_key_*) and SR.
+/// Every session runs for each workspace_guard setting of the suite.
 ///
 /// Files (DIR = --out):
+///   .lock          held while a run, merge or report writes into DIR: a second one refuses
 ///   journal.csv    one line per finished episode, "<index>,<row>", appended and flushed;
 ///                  --resume skips the indices it holds (a cut last line is dropped)
 ///   episodes.csv   every row, in the suite's order: byte-identical whatever --jobs or --shard
-///                  and after an interrupted-then-resumed run (no timings here)
-///   timings.csv    index, plan/IK/simulation/total milliseconds (these vary run to run)
-///   summary.json   per session, task, method and guard: SR, paper SR, NPE and HLI mean and SD,
-///                  DBT; M_i per task; pairwise Wilcoxon p-values of session 2 with Bonferroni
-/// episodes.csv and summary.json are written when the journal holds every episode (a whole run,
-/// or `furrow merge` of all shards).
+///                  and after an interrupted-then-resumed run. It holds no timings, which vary
+///                  from run to run: those are in timings.csv.
+///   timings.csv    index, plan, IK, simulation, physics (inside mj_step) and total [ms]
+///   summary.json   per session, task and method: SR, paper SR, NPE, HLI and the grasp errors
+///                  (mean, SD), DBT; M_i per task; session 2's pairwise Wilcoxon tests
+///   report.md      the paper's figures beside furrow's; plots/*.png, the paper's Figs. 8-11
+///   manifest.json  suite, seeds, git revision, versions, machine, wall time, peak memory
+/// episodes.csv, summary.json, report.md and plots/ are written when the journal holds every
+/// episode (a whole run, `furrow merge` of all shards, or `furrow report`).
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
@@ -41,10 +50,12 @@ struct SuiteSpec {
   std::vector<bool> guards;              ///< workspace_guard settings to run
   std::vector<episode::MethodSpec> methods;
   double dbt_minutes_per_demo = 5.0;     ///< DBT's recording time per demonstration [min]
+  std::string render = "none";           ///< none | failures | sample | all (issue 7)
 };
 
 /// A suite by name (models/suites/<name>.yaml) or path. Unknown keys, a missing task, an empty
-/// target list or a database size past the grid are errors naming the file, line and key.
+/// target list, a session other than 1-3 or a database size past the grid are errors naming the
+/// file, line and key.
 SuiteSpec load_suite(const std::string& name_or_path);
 
 /// One episode of a suite.
@@ -66,15 +77,30 @@ struct RunOptions {
   int shard = 1;          ///< this shard, 1..shards
   int shards = 1;         ///< episodes i with i % shards == shard - 1 are this shard's
   bool resume = false;    ///< skip the episodes already in out/journal.csv
+  bool progress_tty = false;  ///< redraw a progress bar in place (stderr is a terminal)
 };
 
-/// Runs the shard's episodes, then writes episodes.csv and summary.json if the journal is whole.
-/// Returns the number of episodes run now.
-int run(const SuiteSpec& suite, const RunOptions& options);
+struct RunStats {
+  int ran = 0;               ///< episodes run now
+  int failed = 0;            ///< of which failed
+  bool interrupted = false;  ///< Ctrl-C stopped it (what finished is in the journal)
+  bool complete = false;     ///< the journal holds every episode: the results were written
+  double wall_s = 0.0;
+};
 
-/// Combines the journals of `dirs` (the shards of one suite) into `out`, then writes
-/// episodes.csv and summary.json.
+/// Runs the shard's episodes, then writes the results if the journal is whole. Ctrl-C (SIGINT)
+/// lets the episodes in hand finish and stops; a second Ctrl-C kills. \throws furrow::Error
+/// when the output folder is locked, exists without --resume, or cannot be written (what was
+/// journaled is kept).
+RunStats run(const SuiteSpec& suite, const RunOptions& options);
+
+/// Combines the journals of `dirs` (the shards of one suite) into `out`, then writes the
+/// results.
 void merge(const SuiteSpec& suite, const std::vector<std::string>& dirs, const std::string& out);
+
+/// Writes the results of a finished run in `dir` again from its journal and suite.yaml (after
+/// a change in the report, or for shards merged by hand).
+void report(const std::string& dir);
 
 /// The header of episodes.csv.
 std::string csv_header();

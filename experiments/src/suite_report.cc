@@ -1,0 +1,474 @@
+// What a researcher reads of a suite: report.md (furrow's figures beside the paper's, and why
+// they differ) and the paper's Figs. 8-11 drawn with gnuplot from furrow's data.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "furrow/experiments/csv.h"
+#include "furrow/experiments/demos.h"
+#include "furrow/experiments/episode.h"
+#include "furrow/experiments/plot.h"
+#include "furrow/experiments/task_yaml.h"
+#include "furrow/planner/error.h"
+#include "furrow/sim/model.h"
+#include "suite_results.h"
+
+namespace furrow::suite::detail {
+namespace {
+
+using nlohmann::json;
+
+// The paper's published figures (Sec. IV.C)
+const std::map<std::string, int> kPaperMi = {{"harvesting", 5}, {"digging", 9}, {"seeding", 4}, {"irrigation", 6}};
+const std::map<std::string, std::string> kPaperTaskId = {
+    {"harvesting", "T1"}, {"digging", "T2"}, {"seeding", "T3"}, {"irrigation", "T4"}};
+const std::map<std::string, std::string> kPaperSr = {
+    {"conventional-1", "about 52 % on digging and seeding"},
+    {"conventional-db", "> 90 % on every task"},
+    {"proposed-2", "> 90 % on every task"}};
+const std::map<std::string, double> kPaperMaxNpe = {
+    {"conventional-1", 0.32}, {"conventional-db", 0.09}, {"proposed-2", 0.16}};
+
+std::string fmt(const char* f, double v) {
+  if (!std::isfinite(v)) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), f, v);
+  return buf;
+}
+
+double number(const json& j, const char* key) {
+  return j.contains(key) && j.at(key).is_number() ? j.at(key).get<double>() : NAN;
+}
+
+std::string mean_sd(const json& m, const char* f, double scale = 1.0) {
+  const double mean = number(m, "mean") * scale, sd = number(m, "sd") * scale;
+  return fmt(f, mean) + (std::isfinite(sd) ? " ± " + fmt(f, sd) : "");
+}
+
+/// The method's name without database size or guard: "conventional-db/9+guard" -> "conventional-db".
+std::string base_method(const std::string& label) { return label.substr(0, label.find_first_of("/+")); }
+
+/// The guard setting the report and plots show: without the guard if the suite ran it.
+bool shown_guard(const SuiteSpec& suite) {
+  return std::find(suite.guards.begin(), suite.guards.end(), false) == suite.guards.end();
+}
+
+std::string failure_list(const json& failures) {
+  std::vector<std::pair<int, std::string>> v;
+  for (const auto& [reason, n] : failures.items()) v.emplace_back(n.get<int>(), reason);
+  std::sort(v.rbegin(), v.rend());
+  std::string s;
+  for (const auto& [n, reason] : v) s += (s.empty() ? "" : ", ") + std::to_string(n) + " " + reason;
+  return s.empty() ? "none" : s;
+}
+
+/// The session-2 method labels of `task`, in a stable order (the suite's), shown guard only.
+std::vector<std::string> methods_of(const json& session, const std::string& task, bool guard) {
+  std::vector<std::string> out;
+  if (!session.contains(task)) return out;
+  for (const auto& [label, g] : session.at(task).items()) {
+    if ((label.find("+guard") != std::string::npos) == guard) out.push_back(label);
+  }
+  return out;
+}
+
+std::string image_link(const std::vector<std::string>& plots, const std::string& prefix, const std::string& alt) {
+  std::string s;
+  for (const std::string& p : plots) {
+    if (p.rfind("plots/" + prefix, 0) == 0) s += "![" + alt + "](" + p + ")\n";
+  }
+  return s.empty() ? "" : "\n" + s;
+}
+
+}  // namespace
+
+std::string report_markdown(const SuiteSpec& suite, const json& summary, const std::vector<std::string>& plots) {
+  std::ostringstream md;
+  const bool guard = shown_guard(suite);
+  const std::string shown = guard ? "with the workspace guard" : "without the workspace guard";
+  md << "# furrow report: suite `" << suite.name << "`\n\n"
+     << summary.value("episodes", 0) << " episodes (" << summary.value("episodes_run", 0)
+     << " run, the rest derived from session 1). Tables show the runs " << shown
+     << "; every number, both guard settings included, is in `summary.json`, every episode in `episodes.csv`, "
+        "timings and the machine in `timings.csv` and `manifest.json`.\n\n"
+     << "**How furrow differs from the paper by construction.** The paper's demonstrations came from one person "
+        "guiding a real Tiago; furrow's come from a simulated demonstrator (`sim/demonstrator.h`: minimum-jerk "
+        "hand paths, Fitts-law timing, seeded person-to-person jitter), fixed before any method ran. The paper "
+        "counted an episode as a success when the planned path stayed in the task's reachable workspace (its "
+        "SR, Eq. 12); furrow executes every plan in MuJoCo and also fails it for IK, joint limits, collisions, "
+        "tracking and the task's goal. The paper's own rule is reported beside furrow's as \"paper rule\".\n\n";
+
+  // session 1
+  if (summary.contains("M_i")) {
+    md << "## Session 1: demonstrations needed for SR > 90 % (M_i)\n\n| task | paper | furrow |\n|---|---|---|\n";
+    int paper_total = 0, furrow_total = 0;
+    for (const auto& [task, by_guard] : summary.at("M_i").items()) {
+      const auto it = kPaperMi.find(task);
+      const int m = by_guard.value(guard ? "guard" : "no_guard", by_guard.begin()->get<int>());
+      md << "| " << task << " | " << (it == kPaperMi.end() ? "-" : std::to_string(it->second)) << " | " << m
+         << (m == kGridSize ? " (never above 90 %)" : "") << " |\n";
+      paper_total += it == kPaperMi.end() ? 0 : it->second;
+      furrow_total += m;
+    }
+    md << "| total | " << paper_total << " | " << furrow_total << " |\n";
+    md << "\nThe database grows by farthest-point sampling from the middle target, so k demonstrations cover the "
+          "grid evenly; a target is planned from its nearest demonstration. "
+       << image_link(plots, "fig8", "Fig. 8: SR and NPE against the number of demonstrations") << "\n";
+  }
+
+  // session 2
+  if (summary.contains("sessions") && summary.at("sessions").contains("2")) {
+    const json& s2 = summary.at("sessions").at("2");
+    md << "## Session 2: every method over the targets\n\n### Success rate [%]: furrow (paper rule)\n\n"
+          "The paper: proposed-2 and conventional-db > 90 % on every task (mean 95.6 %), conventional-1 about "
+          "52 % on digging and seeding.\n\n| task | method | SR | paper rule | NPE | HLI [m/s²] | DBT [min] | "
+          "max NPE (paper) | failures |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& [task, ms] : s2.items()) {
+      for (const std::string& label : methods_of(s2, task, guard)) {
+        const json& g = ms.at(label);
+        const auto paper_max = kPaperMaxNpe.find(base_method(label));
+        const double max_npe = summary.contains("max_npe") && summary.at("max_npe").contains(task)
+                                   ? number(summary.at("max_npe").at(task), label.c_str())
+                                   : NAN;
+        md << "| " << task << " | " << label << " | " << fmt("%.0f", number(g, "sr")) << " | "
+           << fmt("%.0f", number(g, "paper_sr")) << " | " << mean_sd(g.at("npe"), "%.3f") << " | "
+           << mean_sd(g.at("hli"), "%.2f") << " | " << fmt("%.0f", number(g, "dbt_minutes")) << " | "
+           << fmt("%.3f", max_npe) << (paper_max == kPaperMaxNpe.end() ? "" : " (" + fmt("%.2f", paper_max->second) + ")")
+           << " | " << failure_list(g.value("failures", json::object())) << " |\n";
+      }
+    }
+    md << image_link(plots, "fig9", "Fig. 9: NPE, HLI, DBT and SR per method and task")
+       << image_link(plots, "fig10", "Fig. 10: NPE over the target grid") << image_link(plots, "fig11", "Fig. 11")
+       << "\n";
+
+    // significance, and where furrow and the paper disagree
+    md << "### Statistics\n\nWilcoxon signed-rank tests on the per-target NPE and HLI, paired by target, "
+          "Bonferroni-corrected (p < 0.05 / N_c); all p-values are in `summary.json` (`wilcoxon_npe`, "
+          "`wilcoxon_hli`). Significant NPE differences " << shown << ":\n\n";
+    if (summary.contains("wilcoxon_npe")) {
+      for (const auto& [task, by_guard] : summary.at("wilcoxon_npe").items()) {
+        const char* key = guard ? "guard" : "no_guard";
+        if (!by_guard.contains(key)) continue;
+        std::string sig;
+        for (const auto& [pair, w] : by_guard.at(key).items()) {
+          if (w.value("significant", false)) sig += (sig.empty() ? "" : "; ") + pair + " (p " + fmt("%.2g", number(w, "p")) + ")";
+        }
+        md << "- " << task << ": " << (sig.empty() ? "none" : sig) << "\n";
+      }
+    }
+    md << "\n### Where furrow disagrees with the paper, and why\n\n";
+    std::string notes;
+    for (const auto& [task, ms] : s2.items()) {
+      for (const std::string& label : methods_of(s2, task, guard)) {
+        const json& g = ms.at(label);
+        const std::string base = base_method(label);
+        const double sr = number(g, "sr"), paper_rule = number(g, "paper_sr");
+        const bool paper_says_high = base == "proposed-2" || base == "conventional-db";
+        const bool paper_says_low = base == "conventional-1" && (task == "digging" || task == "seeding");
+        if ((paper_says_high && sr <= 90.0) || (paper_says_low && sr > 75.0) || (paper_says_low && paper_rule > 75.0)) {
+          notes += "- **" + task + ", " + label + "**: SR " + fmt("%.0f", sr) + " %, paper rule " +
+                   fmt("%.0f", paper_rule) + " % (the paper: " + kPaperSr.at(base) + "). Failures: " +
+                   failure_list(g.value("failures", json::object())) + ".";
+          if (paper_says_low && paper_rule > 75.0) {
+            notes += " The paper's failures of conventional-1 came from the (g - y0) scaling amplifying the "
+                     "demonstration's non-monotonic x motion out of the workspace; on furrow's grid the amplified "
+                     "path mostly stays inside the box (the targets are within 0.17 m of the middle "
+                     "demonstration), so the paper's rule rarely fails it, and what fails is the execution.";
+          } else if (paper_says_high) {
+            notes += " These are execution failures the paper's rule does not count: see the reasons, the "
+                     "renders and `episodes.csv`'s detail-free rows; `furrow episode --task " + task +
+                     " --method " + base + " --target-id N` shows one in full.";
+          }
+          notes += "\n";
+        }
+      }
+    }
+    md << (notes.empty() ? "On session 2's success rates furrow agrees with the paper's statements.\n" : notes) << "\n";
+  }
+
+  // session 3
+  if (summary.contains("sessions") && summary.at("sessions").contains("3")) {
+    md << "## Session 3: harvesting on the plant (5 fruits)\n\nThe executed grasp frame at the grasp against the "
+          "nominal grasp pose at each fruit. The paper (proposed-2, a real tomato plant): 8 ± 2 mm, 0.09 ± 0.02 "
+          "rad, SR 100 %.\n\n| method | position error [mm] | orientation error [rad] | SR [%] | failures |\n"
+          "|---|---|---|---|---|\n";
+    const json& s3 = summary.at("sessions").at("3");
+    for (const std::string& label : methods_of(s3, "harvesting", guard)) {
+      const json& g = s3.at("harvesting").at(label);
+      md << "| " << label << " | " << mean_sd(g.at("grasp_position_error"), "%.1f", 1000.0) << " | "
+         << mean_sd(g.at("grasp_orientation_error"), "%.3f") << " | " << fmt("%.0f", number(g, "sr")) << " | "
+         << failure_list(g.value("failures", json::object())) << " |\n";
+    }
+    md << "\nThe grasp errors are measured where the execution reached the grasp (NaN rows, failed before it, are "
+          "left out of the mean). furrow's errors are those of a simulated servo tracking a planned path; the "
+          "paper's include a real robot's calibration and perception.\n\n";
+  }
+  md << "## Files\n\n- `episodes.csv`: one row per episode; `summary.json`: every figure above and the p-values\n"
+        "- `plots/`: the figures; `manifest.json`: revision, versions, machine, wall time, peak memory\n";
+  return md.str();
+}
+
+namespace {
+
+/// gnuplot's string quoting: single quotes, '' for a quote; underscores shown literally.
+std::string gp(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'') out += "''";
+    else if (c == '_') out += "\\_";
+    else out += c;
+  }
+  return out + "'";
+}
+
+const char* kColours[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02", "#a6761d", "#666666"};
+
+/// Fig. 8: session 1's SR and NPE against the number of demonstrations, one line per task.
+std::string fig8_script(const SuiteSpec& suite, const json& s1, bool guard) {
+  std::ostringstream d, s;
+  std::vector<std::string> tasks;
+  for (const auto& [task, ms] : s1.items()) {
+    tasks.push_back(task);
+    for (int k = 1; k <= kGridSize; ++k) {
+      const std::string label = "conventional-db/" + std::to_string(k) + (guard ? "+guard" : "");
+      if (!ms.contains(label)) continue;
+      const json& g = ms.at(label);
+      d << k << " " << number(g, "sr") << " " << number(g.at("npe"), "mean") << " " << number(g.at("npe"), "sd") << "\n";
+    }
+    d << "\n\n";
+  }
+  s << "$d << EOD\n" << d.str() << "EOD\n"
+    << "set terminal pngcairo size 1100,800 font 'sans,11'\nset output out\nset datafile missing 'nan'\n"
+    << "set multiplot layout 2,1 title " << gp("Session 1 (suite " + suite.name + "): conventional-db with k demonstrations") << "\n"
+    << "set grid\nset xrange [0.5:25.5]\nset xtics 1\nset key outside right\n"
+    << "set ylabel 'SR [%]'\nset yrange [0:105]\nset arrow 1 from 0.5,90 to 25.5,90 nohead dt 2 lc rgb 'black'\n"
+    << "plot ";
+  for (size_t i = 0; i < tasks.size(); ++i) {
+    s << (i ? ", " : "") << "$d index " << i << " using 1:2 with linespoints lw 2 pt 7 lc rgb '" << kColours[i % 8]
+      << "' title " << gp(tasks[i]);
+  }
+  s << "\nunset arrow 1\nset ylabel 'NPE'\nset yrange [0:*]\nset xlabel 'demonstrations in the database (k)'\nplot ";
+  for (size_t i = 0; i < tasks.size(); ++i) {
+    s << (i ? ", " : "") << "$d index " << i << " using 1:3:4 with yerrorlines lw 2 pt 7 lc rgb '" << kColours[i % 8]
+      << "' title " << gp(tasks[i]);
+  }
+  s << "\nunset multiplot\n";
+  return s.str();
+}
+
+/// Fig. 9: NPE, HLI (mean, SD), DBT and SR per method and task; a star marks a method whose
+/// NPE (HLI) differs significantly from proposed-2's (Wilcoxon, Bonferroni).
+std::string fig9_script(const SuiteSpec& suite, const json& summary, bool guard) {
+  const json& s2 = summary.at("sessions").at("2");
+  std::vector<std::string> tasks, methods;
+  for (const auto& [task, ms] : s2.items()) {
+    tasks.push_back(task);
+    for (const std::string& m : methods_of(s2, task, guard)) {
+      if (std::find(methods.begin(), methods.end(), m) == methods.end()) methods.push_back(m);
+    }
+  }
+  const std::string gkey = guard ? "guard" : "no_guard";
+  const auto star = [&](const char* test, const std::string& task, const std::string& label) {
+    const std::string a = label.substr(0, label.find('+'));
+    if (a == "proposed-2" || !summary.contains(test) || !summary.at(test).contains(task)) return std::string("\"\"");
+    const json& t = summary.at(test).at(task).value(gkey, json::object());
+    for (const auto& key : {a + " vs proposed-2", "proposed-2 vs " + a}) {
+      if (t.contains(key) && t.at(key).value("significant", false)) return std::string("\"*\"");
+    }
+    return std::string("\"\"");
+  };
+  const double width = 0.8 / std::max<size_t>(methods.size(), 1);
+  std::ostringstream s;
+  struct Panel {
+    const char* title;
+    const char* field;
+    const char* test;
+  };
+  const Panel panels[] = {{"NPE", "npe", "wilcoxon_npe"}, {"HLI [m/s^2]", "hli", "wilcoxon_hli"},
+                          {"DBT [min]", "dbt_minutes", nullptr}, {"SR [%]", "sr", nullptr}};
+  for (int p = 0; p < 4; ++p) {
+    s << "$p" << p << " << EOD\n";
+    for (size_t m = 0; m < methods.size(); ++m) {
+      for (size_t t = 0; t < tasks.size(); ++t) {
+        const double x = double(t) + (double(m) - (double(methods.size()) - 1.0) / 2.0) * width;
+        if (!s2.at(tasks[t]).contains(methods[m])) continue;
+        const json& g = s2.at(tasks[t]).at(methods[m]);
+        const json& v = g.at(panels[p].field);
+        const double mean = v.is_object() ? number(v, "mean") : v.get<double>();
+        const double sd = v.is_object() ? number(v, "sd") : 0.0;
+        s << x << " " << mean << " " << (std::isfinite(sd) ? sd : 0.0) << " "
+          << (panels[p].test ? star(panels[p].test, tasks[t], methods[m]) : "\"\"") << "\n";
+      }
+      s << "\n\n";
+    }
+    s << "EOD\n";
+  }
+  s << "set terminal pngcairo size 1400,900 font 'sans,11'\nset output out\nset datafile missing 'nan'\n"
+    << "set multiplot layout 2,2 title " << gp("Session 2 (suite " + suite.name + "): mean and SD over the targets; * p < 0.05/N_c against proposed-2") << "\n"
+    << "set grid ytics\nset style fill solid 0.8 border -1\nset boxwidth " << width << "\nset xrange [-0.6:"
+    << double(tasks.size()) - 0.4 << "]\nset xtics (";
+  for (size_t t = 0; t < tasks.size(); ++t) s << (t ? ", " : "") << gp(tasks[t]) << " " << t;
+  s << ")\nset key top left font ',9'\n";
+  for (int p = 0; p < 4; ++p) {
+    s << "set title " << gp(panels[p].title) << "\nset yrange [0:*]\nplot ";
+    for (size_t m = 0; m < methods.size(); ++m) {
+      s << (m ? ", " : "") << "$p" << p << " index " << m << " using 1:2 with boxes lc rgb '" << kColours[m % 8]
+        << "' title " << (p == 0 ? gp(methods[m]) : "''") << ", $p" << p << " index " << m
+        << " using 1:2:3 with yerrorbars lc rgb 'black' pt 0 notitle, $p" << p << " index " << m
+        << " using 1:($2+$3):4 with labels offset 0,0.6 font ',14' notitle";
+    }
+    s << "\n";
+  }
+  s << "unset multiplot\n";
+  return s.str();
+}
+
+/// Fig. 10: NPE over the target grid per method for one task; the demonstrations marked.
+std::string fig10_script(const SuiteSpec& suite, const sim::TaskSpec& task, const std::vector<Row>& rows,
+                         bool guard) {
+  std::map<std::string, std::map<int, double>> npe;  // label -> target -> NPE (first seed)
+  std::vector<std::string> methods;
+  for (const Row& r : rows) {
+    if (r.session != 2 || r.task != task.name || r.guard != guard || r.seed != suite.demo_seeds.front()) continue;
+    if (!npe.count(r.label())) methods.push_back(r.label());
+    npe[r.label()][r.target] = r.npe;
+  }
+  std::map<std::string, double> largest;
+  double top = 0.0;
+  for (const auto& [m, v] : npe) {
+    for (const auto& [t, x] : v) {
+      if (std::isfinite(x)) largest[m] = std::max(largest[m], x);
+    }
+    top = std::max(top, largest[m]);
+  }
+  std::ostringstream s;
+  const int cols = std::min<int>(3, static_cast<int>(methods.size()));
+  const int lines = (static_cast<int>(methods.size()) + cols - 1) / std::max(cols, 1);
+  s << "set terminal pngcairo size " << 420 * cols << "," << 380 * lines + 60 << " font 'sans,10'\nset output out\n"
+    << "set datafile missing 'nan'\nset multiplot layout " << lines << "," << cols << " title "
+    << gp("NPE over the " + task.name + " target grid (suite " + suite.name + "); red: the demonstrations the method uses") << "\n"
+    << "set palette defined (0 '#ffffcc', 0.5 '#fd8d3c', 1 '#800026')\nset cbrange [0:" << (top > 0 ? top : 1.0)
+    << "]\nset size ratio -1\nset xrange [-0.5:" << task.columns - 0.5 << "]\nset yrange [-0.5:" << task.rows - 0.5
+    << "]\nset xtics 1\nset ytics 1\nset xlabel 'grid column'\nset ylabel 'grid row'\nunset key\n";
+  for (const std::string& label : methods) {
+    episode::MethodSpec spec;
+    spec.method = base_method(label);
+    const size_t slash = label.find('/');
+    spec.db_size = slash == std::string::npos ? 0 : std::stoi(label.substr(slash + 1));
+    std::vector<int> demos;
+    try {
+      demos = episode::database_targets(task, spec);
+    } catch (const Error&) {
+    }
+    s << "$g << EOD\n";
+    for (int r = 0; r < task.rows; ++r) {
+      for (int c = 0; c < task.columns; ++c) {
+        const auto it = npe[label].find(r * task.columns + c);
+        s << c << " " << r << " " << (it == npe[label].end() ? NAN : it->second) << "\n";
+      }
+      s << "\n";
+    }
+    s << "EOD\n$m << EOD\n";
+    for (int id : demos) s << id % task.columns << " " << id / task.columns << "\n";
+    s << "EOD\nset title " << gp(label + " (max " + fmt("%.3f", largest[label]) + ")") << "\nplot $g using 1:2:3 with image, $g using 1:2:(sprintf('%.2f', $3)) with labels font ',8', "
+      << "$m using 1:2 with points pt 7 ps 1.6 lc rgb 'red'\n";
+  }
+  s << "unset multiplot\n";
+  return s.str();
+}
+
+/// Fig. 11: the tool's x, y and z over time at a far target, each session-2 method's plan
+/// against the demonstration there.
+std::string fig11_script(const SuiteSpec& suite, const sim::TaskSpec& task, int target,
+                         const std::vector<std::pair<std::string, Trajectory>>& plans, const Trajectory& demo) {
+  std::ostringstream s;
+  s << "$d << EOD\n";
+  for (const auto* t : [&] {
+         std::vector<const Trajectory*> all{&demo};
+         for (const auto& [l, p] : plans) all.push_back(&p);
+         return all;
+       }()) {
+    for (int k = 0; k < t->n_samples(); k += 2) {
+      s << t->t(k) << " " << t->values(k, 0) << " " << t->values(k, 1) << " " << t->values(k, 2) << "\n";
+    }
+    s << "\n\n";
+  }
+  const Eigen::Vector3d p = task.target(target);
+  s << "EOD\nset terminal pngcairo size 1100,950 font 'sans,11'\nset output out\n"
+    << "set multiplot layout 3,1 title "
+    << gp(task.name + " at target " + std::to_string(target) + " (" + fmt("%.2f", p.x()) + ", " + fmt("%.2f", p.y()) +
+          ", " + fmt("%.2f", p.z()) + "), the grid corner farthest from the middle demonstration (suite " +
+          suite.name + ")")
+    << "\nset grid\nset key outside right font ',9'\n";
+  const char* axes[] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a) {
+    s << "set ylabel '" << axes[a] << " [m]'\n" << (a == 2 ? "set xlabel 't [s]'\n" : "")
+      << "plot $d index 0 using 1:" << a + 2 << " with lines lw 3 lc rgb 'black' title 'demonstration at the target'";
+    for (size_t i = 0; i < plans.size(); ++i) {
+      s << ", $d index " << i + 1 << " using 1:" << a + 2 << " with lines lw 2 lc rgb '" << kColours[i % 8]
+        << "' title " << gp(plans[i].first);
+    }
+    s << "\n";
+  }
+  s << "unset multiplot\n";
+  return s.str();
+}
+
+}  // namespace
+
+std::vector<std::string> write_plots(const SuiteSpec& suite, const Results& results, const std::string& out) {
+  std::vector<std::string> written;
+  const json& summary = results.summary;
+  if (!summary.contains("sessions")) return written;
+  const bool guard = shown_guard(suite);
+  std::filesystem::create_directories(out + "/plots");
+  const auto draw = [&](const std::string& name, const std::string& script) {
+    try {
+      io::run_gnuplot(script, out + "/" + name);
+      written.push_back(name);
+    } catch (const Error& e) {
+      std::fprintf(stderr, "furrow: warning: %s not drawn: %s\n", name.c_str(), e.what());
+    }
+  };
+  const json& sessions = summary.at("sessions");
+  if (sessions.contains("1")) draw("plots/fig8_session1.png", fig8_script(suite, sessions.at("1"), guard));
+  if (!sessions.contains("2")) return written;
+  draw("plots/fig9_indices.png", fig9_script(suite, summary, guard));
+  for (const std::string& name : suite.tasks) {
+    const sim::TaskSpec task = io::load_task_by_name(name);
+    draw("plots/fig10_npe_" + name + ".png", fig10_script(suite, task, results.rows, guard));
+  }
+
+  // Fig. 11: plan every session-2 method at the far target (planning only: no simulation)
+  const std::string name = std::find(suite.tasks.begin(), suite.tasks.end(), "seeding") != suite.tasks.end()
+                               ? "seeding" : suite.tasks.front();
+  const sim::TaskSpec task = io::load_task_by_name(name);
+  // the grid corner farthest from the middle demonstration, of those proposed-2 was not shown
+  const auto from_middle = [&](int id) { return (task.target(id) - task.target(task.middle_target)).norm(); };
+  int far = -1;
+  for (int id : {0, task.columns - 1, (task.rows - 1) * task.columns, task.n_targets() - 1}) {
+    if (id == task.boundary_targets[0] || id == task.boundary_targets[1]) continue;
+    if (far < 0 || from_middle(id) > from_middle(far) + 1e-12) far = id;
+  }
+  const std::uint64_t seed = suite.demo_seeds.front();
+  const std::vector<sim::Demonstration> demos = io::record_task_demos(task, io::load_tiago_chain(), seed);
+  const sim::ModelPtr model = sim::load_model(task.scene);
+  episode::EpisodeRunner runner(task, io::load_tiago_chain(), demos, model);
+  std::vector<std::pair<std::string, Trajectory>> plans;
+  std::set<std::string> seen;
+  for (const Row& r : results.rows) {
+    if (r.session != 2 || r.task != name || r.guard != guard || r.seed != seed || r.target != far) continue;
+    if (!seen.insert(r.label()).second) continue;
+    const episode::MethodSpec spec{r.method, r.db_size, r.guard, 50};
+    const episode::TaskPlan plan = runner.plan(spec, task.target(far));
+    if (plan.degenerate.empty()) plans.emplace_back(r.label(), plan.tool);
+  }
+  draw("plots/fig11_" + name + "_tool_xyz.png", fig11_script(suite, task, far, plans, demos[size_t(far)].tool));
+  return written;
+}
+
+}  // namespace furrow::suite::detail

@@ -1,0 +1,245 @@
+// summary.json from a suite's rows: success rates, the indices' moments, M_i, Wilcoxon tests.
+#include "suite_results.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <tuple>
+
+#include "furrow/experiments/csv.h"
+#include "furrow/planner/error.h"
+#include "furrow/planner/stats.h"
+
+namespace furrow::suite {
+namespace detail {
+namespace {
+
+constexpr double kSessionOneSr = 90.0;  // M_i: the smallest k with SR above this [%]
+constexpr double kAlpha = 0.05;         // Bonferroni: p < alpha / N_c
+
+std::string label_of(const std::string& method, int db_size, bool guard) {
+  episode::MethodSpec s;
+  s.method = method;
+  s.db_size = db_size;
+  s.workspace_guard = guard;
+  return s.label();
+}
+
+nlohmann::json moments(const std::vector<double>& v) {
+  return {{"mean", v.empty() ? NAN : stats::mean(v)}, {"sd", v.size() < 2 ? NAN : stats::standard_deviation(v)}};
+}
+
+/// The number of demonstrations a method records (DBT, Eq. 11).
+int demos_recorded(const Row& r) {
+  if (r.method == "proposed-2") return 2;
+  if (r.method == "conventional-db" || r.method == "interp-n") return r.db_size;
+  return 1;
+}
+
+/// M_i per (task, seed, guard): the smallest session-1 database with SR > 90 % (25 if none).
+std::map<std::tuple<std::string, std::uint64_t, bool>, int> m_i_of(const std::vector<Row>& rows) {
+  std::map<std::tuple<std::string, std::uint64_t, bool>, std::map<int, std::pair<int, int>>> by_k;
+  for (const Row& r : rows) {
+    if (r.session != 1) continue;
+    auto& [n, ok] = by_k[std::make_tuple(r.task, r.seed, r.guard)][r.db_size];
+    ++n;
+    ok += r.success;
+  }
+  std::map<std::tuple<std::string, std::uint64_t, bool>, int> m_i;
+  for (const auto& [key, ks] : by_k) {
+    int m = kGridSize;
+    for (const auto& [k, n_ok] : ks) {
+      if (100.0 * n_ok.second / n_ok.first > kSessionOneSr) {
+        m = k;
+        break;
+      }
+    }
+    m_i[key] = m;
+  }
+  return m_i;
+}
+
+/// Pairwise Wilcoxon signed-rank tests of `index` between the methods of one session-2 task and
+/// guard setting, paired by target and seed, with the Bonferroni threshold.
+nlohmann::json pairwise_wilcoxon(const std::vector<const Row*>& rows, double Row::*index) {
+  std::map<std::string, std::map<std::pair<std::uint64_t, int>, double>> by_method;
+  for (const Row* r : rows) by_method[label_of(r->method, r->db_size, false)][{r->seed, r->target}] = (*r).*index;
+  std::vector<std::string> names;
+  for (const auto& [m, v] : by_method) names.push_back(m);
+  const int n_c = std::max(1, static_cast<int>(names.size() * (names.size() - 1) / 2));
+  nlohmann::json out = nlohmann::json::object();
+  for (size_t a = 0; a < names.size(); ++a) {
+    for (size_t b = a + 1; b < names.size(); ++b) {
+      std::vector<double> x, y;
+      for (const auto& [t, v] : by_method[names[a]]) {
+        const auto it = by_method[names[b]].find(t);
+        if (it != by_method[names[b]].end() && std::isfinite(v) && std::isfinite(it->second)) {
+          x.push_back(v);
+          y.push_back(it->second);
+        }
+      }
+      const stats::WilcoxonResult w = stats::wilcoxon_signed_rank(x, y);
+      out[names[a] + " vs " + names[b]] = {{"p", w.p_value},
+                                           {"n", w.n_eff},
+                                           {"method", stats::to_string(w.method)},
+                                           {"bonferroni_threshold", stats::bonferroni_threshold(kAlpha, n_c)},
+                                           {"significant", stats::bonferroni_significant(w.p_value, kAlpha, n_c)}};
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string Row::label() const { return label_of(method, db_size, guard); }
+
+Row parse_row(const std::string& text, const std::string& source) {
+  static const std::vector<std::string> header = io::split(csv_header(), ',');
+  const std::vector<std::string> c = io::split(text, ',');
+  if (c.size() != header.size()) {
+    throw Error(source + ": expected " + std::to_string(header.size()) + " fields in row '" + text + "', got " +
+                std::to_string(c.size()));
+  }
+  const auto col = [&](const char* name) -> const std::string& {
+    return c[static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin())];
+  };
+  Row r;
+  r.text = text;
+  try {
+    r.session = std::stoi(col("session"));
+    r.task = col("task");
+    r.method = col("method");
+    r.db_size = std::stoi(col("db_size"));
+    r.guard = col("workspace_guard") == "1";
+    r.seed = std::stoull(col("demo_seed"));
+    r.target = std::stoi(col("target_id"));
+    r.success = col("success") == "1";
+    r.paper_success = col("paper_success") == "1";
+    r.reason = col("reason");
+    r.npe = std::stod(col("npe"));
+    r.hli = std::stod(col("hli"));
+    r.exec_key_position_error = std::stod(col("exec_key_position_error"));
+    r.exec_key_orientation_error = std::stod(col("exec_key_orientation_error"));
+  } catch (const std::logic_error&) {
+    throw Error(source + ": malformed row '" + text + "'");
+  }
+  return r;
+}
+
+Results summarize(const SuiteSpec& suite, const std::map<long, std::string>& journal) {
+  Results out;
+  std::vector<Row>& rows = out.rows;
+  for (const auto& [i, text] : journal) rows.push_back(parse_row(text, "journal.csv, episode " + std::to_string(i)));
+  nlohmann::json& summary = out.summary;
+  summary["suite"] = suite.name;
+  summary["episodes_run"] = rows.size();
+
+  // M_i from session 1; session 2's conventional-db rows are session 1's at k = M_i
+  const auto m_i = m_i_of(rows);
+  for (const auto& [key, m] : m_i) summary["M_i"][std::get<0>(key)][std::get<2>(key) ? "guard" : "no_guard"] = m;
+  if (std::find(suite.sessions.begin(), suite.sessions.end(), 2) != suite.sessions.end()) {
+    std::vector<Row> derived;
+    for (const Row& r : rows) {
+      const auto it = m_i.find(std::make_tuple(r.task, r.seed, r.guard));
+      if (r.session == 1 && it != m_i.end() && r.db_size == it->second) {
+        Row d = r;
+        d.session = 2;
+        d.text = "2" + r.text.substr(r.text.find(','));
+        derived.push_back(d);
+      }
+    }
+    rows.insert(rows.end(), derived.begin(), derived.end());
+  }
+  summary["episodes"] = rows.size();
+
+  // per session, task and method (label): SR, paper SR, the indices' mean and SD, DBT
+  std::map<std::tuple<int, std::string, std::string>, std::vector<const Row*>> groups;
+  for (const Row& r : rows) groups[std::make_tuple(r.session, r.task, r.label())].push_back(&r);
+  for (const auto& [key, group] : groups) {
+    std::vector<double> npe, hli, pos, ori;
+    int ok = 0, paper = 0;
+    std::map<std::string, int> reasons;  // why the failures failed
+    for (const Row* r : group) {
+      ok += r->success;
+      paper += r->paper_success;
+      if (!r->success) ++reasons[r->reason];
+      for (auto [v, x] : {std::pair{&npe, r->npe}, {&hli, r->hli}, {&pos, r->exec_key_position_error},
+                          {&ori, r->exec_key_orientation_error}}) {
+        if (std::isfinite(x)) v->push_back(x);
+      }
+    }
+    nlohmann::json g;
+    g["n"] = group.size();
+    g["sr"] = 100.0 * ok / static_cast<double>(group.size());
+    g["paper_sr"] = 100.0 * paper / static_cast<double>(group.size());
+    g["npe"] = moments(npe);
+    g["hli"] = moments(hli);
+    g["grasp_position_error"] = moments(pos);
+    g["grasp_orientation_error"] = moments(ori);
+    g["failures"] = reasons;
+    g["dbt_minutes"] = demos_recorded(*group.front()) * suite.dbt_minutes_per_demo;
+    summary["sessions"][std::to_string(std::get<0>(key))][std::get<1>(key)][std::get<2>(key)] = g;
+  }
+
+  // session 2: pairwise Wilcoxon signed-rank tests on NPE and HLI, paired by target, Bonferroni
+  std::map<std::pair<std::string, bool>, std::vector<const Row*>> by_task;
+  for (const Row& r : rows) {
+    if (r.session == 2) by_task[{r.task, r.guard}].push_back(&r);
+  }
+  for (const auto& [key, group] : by_task) {
+    const char* guard = key.second ? "guard" : "no_guard";
+    summary["wilcoxon_npe"][key.first][guard] = pairwise_wilcoxon(group, &Row::npe);
+    summary["wilcoxon_hli"][key.first][guard] = pairwise_wilcoxon(group, &Row::hli);
+  }
+  // the largest NPE per session-2 method and task (the paper quotes maxima)
+  for (const Row& r : rows) {
+    if (r.session != 2 || !std::isfinite(r.npe)) continue;
+    nlohmann::json& m = summary["max_npe"][r.task][r.label()];
+    if (m.is_null() || r.npe > m.get<double>()) m = r.npe;
+  }
+  return out;
+}
+
+}  // namespace detail
+
+nlohmann::json baseline_from_summary(const std::string& summary_path) {
+  std::ifstream in(summary_path);
+  if (!in) throw Error(summary_path + ": cannot open file (" + std::strerror(errno) + ")");
+  const nlohmann::json summary = nlohmann::json::parse(in);
+  nlohmann::json baseline;
+  baseline["tolerance_episodes"] = 0;  // runs are deterministic on one machine
+  for (const auto& [task, methods] : summary.at("sessions").at("2").items()) {
+    for (const auto& [method, g] : methods.items()) {
+      baseline["sr"][task][method] = g.at("sr");
+      baseline["n"][task][method] = g.at("n");
+    }
+  }
+  return baseline;
+}
+
+std::string compare_with_baseline(const nlohmann::json& summary, const nlohmann::json& baseline) {
+  const int tolerance = baseline.value("tolerance_episodes", 0);
+  std::string table;
+  char line[160];
+  for (const auto& [task, methods] : baseline.at("sr").items()) {
+    for (const auto& [method, was] : methods.items()) {
+      const nlohmann::json* now = nullptr;
+      const auto& s2 = summary.at("sessions").at("2");
+      if (s2.contains(task) && s2.at(task).contains(method)) now = &s2.at(task).at(method);
+      const double before = was.get<double>();
+      const double after = now ? now->at("sr").get<double>() : NAN;
+      const int n = baseline.at("n").at(task).at(method);
+      if (now && std::abs(after - before) <= 100.0 * tolerance / n + 1e-9) continue;
+      std::snprintf(line, sizeof(line), "%-12s %-22s %9.1f %9.1f %+9.1f\n", task.c_str(), method.c_str(), before,
+                    after, after - before);
+      table += line;
+    }
+  }
+  if (table.empty()) return "";
+  std::snprintf(line, sizeof(line), "%-12s %-22s %9s %9s %9s\n", "task", "method", "baseline", "now", "delta");
+  return std::string(line) + table;
+}
+
+}  // namespace furrow::suite
