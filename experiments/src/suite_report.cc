@@ -264,11 +264,17 @@ std::string fig8_script(const SuiteSpec& suite, const json& s1, bool guard) {
 /// NPE (HLI) differs significantly from proposed-2's (Wilcoxon, Bonferroni).
 std::string fig9_script(const SuiteSpec& suite, const json& summary, bool guard) {
   const json& s2 = summary.at("sessions").at("2");
+  // one series per method; conventional-db's database size (M_i) differs from task to task
+  const auto series_of = [](const std::string& label) {
+    return base_method(label) == "conventional-db" && label.find("/") != std::string::npos ? std::string("conventional-db/M_i") : label;
+  };
   std::vector<std::string> tasks, methods;
+  std::map<std::pair<std::string, std::string>, std::string> label_of;  // (task, series) -> label
   for (const auto& [task, ms] : s2.items()) {
     tasks.push_back(task);
     for (const std::string& m : methods_of(s2, task, guard)) {
-      if (std::find(methods.begin(), methods.end(), m) == methods.end()) methods.push_back(m);
+      label_of[{task, series_of(m)}] = m;
+      if (std::find(methods.begin(), methods.end(), series_of(m)) == methods.end()) methods.push_back(series_of(m));
     }
   }
   const std::string gkey = guard ? "guard" : "no_guard";
@@ -295,13 +301,14 @@ std::string fig9_script(const SuiteSpec& suite, const json& summary, bool guard)
     for (size_t m = 0; m < methods.size(); ++m) {
       for (size_t t = 0; t < tasks.size(); ++t) {
         const double x = double(t) + (double(m) - (double(methods.size()) - 1.0) / 2.0) * width;
-        if (!s2.at(tasks[t]).contains(methods[m])) continue;
-        const json& g = s2.at(tasks[t]).at(methods[m]);
+        const auto label = label_of.find({tasks[t], methods[m]});
+        if (label == label_of.end()) continue;
+        const json& g = s2.at(tasks[t]).at(label->second);
         const json& v = g.at(panels[p].field);
         const double mean = v.is_object() ? number(v, "mean") : v.get<double>();
         const double sd = v.is_object() ? number(v, "sd") : 0.0;
         s << x << " " << mean << " " << (std::isfinite(sd) ? sd : 0.0) << " "
-          << (panels[p].test ? star(panels[p].test, tasks[t], methods[m]) : "\"\"") << "\n";
+          << (panels[p].test ? star(panels[p].test, tasks[t], label->second) : "\"\"") << "\n";
       }
       s << "\n\n";
     }
@@ -373,9 +380,9 @@ std::string fig10_script(const SuiteSpec& suite, const sim::TaskSpec& task, cons
       s << "\n";
     }
     s << "EOD\n$m << EOD\n";
-    for (int id : demos) s << id % task.columns << " " << id / task.columns << "\n";
+    for (int id : demos) s << id % task.columns - 0.3 << " " << id / task.columns + 0.3 << "\n";  // the cell's corner
     s << "EOD\nset title " << gp(label + " (max " + fmt("%.3f", largest[label]) + ")") << "\nplot $g using 1:2:3 with image, $g using 1:2:(sprintf('%.2f', $3)) with labels font ',8', "
-      << "$m using 1:2 with points pt 7 ps 1.6 lc rgb 'red'\n";
+      << "$m using 1:2 with points pt 7 ps 1.2 lc rgb 'red'\n";
   }
   s << "unset multiplot\n";
   return s.str();

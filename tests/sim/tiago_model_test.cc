@@ -238,10 +238,32 @@ TEST_F(TiagoModelTest, HomeKeyframeIsFurrowHome) {
 
 TEST_F(TiagoModelTest, ModelSettingsFor222) {
   EXPECT_LE(model_->opt.timestep, 0.002);
-  EXPECT_EQ(model_->opt.integrator, mjINT_IMPLICIT);
+  EXPECT_EQ(model_->opt.integrator, mjINT_EULER);
   EXPECT_EQ(model_->vis.global.offwidth, 640);
   EXPECT_EQ(model_->vis.global.offheight, 480);
   for (const char* cam : {"front", "side", "top"}) EXPECT_GE(camera_id(model_, cam), 0);
+}
+
+// Euler integrates joint damping implicitly but the servos' kp and kv explicitly: each servo on
+// its own joint is stable when dt < 2 M / kv and dt < 2 sqrt(M / kp), M the joint's diagonal of
+// the mass matrix (armature included). Every servo keeps a margin of kStabilityMargin at home.
+TEST_F(TiagoModelTest, ExplicitServoTermsAreStableWithAMarginAtTheTimestep) {
+  constexpr double kStabilityMargin = 5.0;
+  mjData* d = data_.get();
+  const mjModel* m = model_.get();
+  mj_forward(m, d);
+  std::vector<mjtNum> full(static_cast<size_t>(m->nv * m->nv));
+  mj_fullM(m, full.data(), d->qM);
+  for (int k = 0; k < kRobotJoints; ++k) {
+    const auto ku = static_cast<std::size_t>(k);
+    const int dof = robot_.joint_dof_adr[ku], a = robot_.actuator_id[ku];
+    const double mass = full[static_cast<size_t>(dof * m->nv + dof)];
+    const double kp = -m->actuator_biasprm[mjNBIAS * a + 1], kv = -m->actuator_biasprm[mjNBIAS * a + 2];
+    ASSERT_GT(kp, 0.0);
+    ASSERT_GT(kv, 0.0);
+    EXPECT_LT(kStabilityMargin * m->opt.timestep, 2.0 * mass / kv) << kRobotJointNames[ku];
+    EXPECT_LT(kStabilityMargin * m->opt.timestep, 2.0 * std::sqrt(mass / kp)) << kRobotJointNames[ku];
+  }
 }
 
 }  // namespace
