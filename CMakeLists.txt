@@ -14,6 +14,25 @@ option(FURROW_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FURROW_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 option(FURROW_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(FURROW_INIT_WITH_NAN "Initialise Eigen matrices with NaN to expose uninitialised reads" OFF)
+option(FURROW_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(FURROW_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang; implies the sanitizers)" OFF)
+
+# ./furrow test --sanitize and ./furrow fuzz: every target (furrow's, the tests, the fuzzers) is
+# instrumented; any UB report aborts (-fno-sanitize-recover) so a test fails instead of printing
+if(FURROW_SANITIZE OR FURROW_BUILD_FUZZERS)
+  set(_furrow_sanitizers address,undefined)
+  if(FURROW_BUILD_FUZZERS)
+    set(_furrow_sanitizers fuzzer-no-link,address,undefined)   # coverage for libFuzzer
+  endif()
+  add_compile_options(-fsanitize=${_furrow_sanitizers} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined -g)
+  add_link_options(-fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC's -Wmaybe-uninitialized gives false positives under -fsanitize (GCC manual, in Eigen's
+    # LLT here); the sanitizers and FURROW_INIT_WITH_NAN look for real uninitialised reads
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
+endif()
 
 # every dependency is a Debian 12 package; ./furrow installs the missing ones
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)   # libeigen3-dev
@@ -46,6 +65,9 @@ add_subdirectory(planner)
 add_subdirectory(planner/kinematics)
 add_subdirectory(sim)
 add_subdirectory(experiments)
+if(FURROW_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
 
 if(FURROW_BUILD_TESTS)
   find_package(GTest REQUIRED)                # libgtest-dev

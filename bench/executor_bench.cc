@@ -1,5 +1,5 @@
 // One executed episode per task: the middle target's demonstration (joint recording) as the
-// plan, run by the MuJoCo executor at 2 ms steps. Counters: physics_share = time inside
+// plan, run by the MuJoCo executor at the model's 4 ms steps. Counters: physics_share = time inside
 // mj_step / run() time, steps_per_s = mj_step calls per second of mj_step time, and
 // task_s = simulated seconds per episode.
 #include <benchmark/benchmark.h>

@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "furrow/experiments/cli.h"
+#include "furrow/experiments/render_episode.h"
 #include "furrow/planner/error.h"
 
 int main(int argc, char** argv) {
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   furrow::cli::add_scene_commands(app);
   furrow::cli::add_demos_command(app);
   furrow::cli::add_episode_commands(app);
+  furrow::cli::add_render_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -6,6 +6,7 @@
 
 #include "furrow/experiments/cli.h"
 #include "furrow/experiments/csv.h"
+#include "furrow/experiments/render_episode.h"
 #include "furrow/experiments/suite.h"
 #include "furrow/planner/error.h"
 
@@ -31,7 +32,7 @@ std::pair<int, int> parse_shard(const std::string& text) {
 
 void add_run_command(CLI::App& app) {
   struct RunArgs {
-    std::string suite = "paper", out, shard = "1/1";
+    std::string suite = "paper", out, shard = "1/1", render, quality = "fast", camera;
     int jobs = 0;
     std::vector<std::uint64_t> seeds;
     bool resume = false, update_baseline = false;
@@ -44,6 +45,9 @@ void add_run_command(CLI::App& app) {
   run->add_option("--shard", o->shard, "I/N: run the I-th of N deterministic slices")->capture_default_str();
   run->add_option("--seed", o->seeds, "Demonstrator seed(s), instead of the suite's demo_seeds");
   run->add_flag("--resume", o->resume, "Skip the episodes already in the output's journal");
+  run->add_option("--render", o->render, "none | failures | sample | all (default: the suite's render key)");
+  run->add_option("--render-quality", o->quality, "fast (no shadows, no MSAA) | quality")->capture_default_str();
+  run->add_option("--camera", o->camera, "A camera of the scenes (front, side, top; default: the task's)");
   run->add_flag("--update-baseline", o->update_baseline,
                 "Rewrite tests/baselines/<suite>.json from this run's success rates");
   run->callback([o] {
@@ -55,6 +59,15 @@ void add_run_command(CLI::App& app) {
     ro.resume = o->resume;
     std::tie(ro.shard, ro.shards) = parse_shard(o->shard);
     ro.progress_tty = ::isatty(STDERR_FILENO) == 1;
+    ro.render = o->render.empty() ? spec.render : o->render;
+    render::parse_render_policy(ro.render);  // a bad policy is an error before anything runs
+    if (o->quality != "fast" && o->quality != "quality") {
+      throw Error("--render-quality: expected fast or quality, got '" + o->quality + "'");
+    }
+    ro.render_settings.quality = o->quality;
+    ro.render_settings.camera = o->camera;
+    // results/<suite> and renders/<suite> side by side; with --out DIR, DIR/renders
+    ro.renders_dir = o->out.empty() ? "renders/" + spec.name : ro.out + "/renders";
     const suite::RunStats st = suite::run(spec, ro);
     std::printf("ran %d episode(s) of suite %s (%d failed) in %.1f s; results in %s\n", st.ran, spec.name.c_str(),
                 st.failed, st.wall_s, ro.out.c_str());
@@ -63,6 +76,9 @@ void add_run_command(CLI::App& app) {
       throw Interrupted{};
     }
     if (st.complete) std::printf("report: %s/report.md\n", ro.out.c_str());
+    if (st.complete && ro.render != "none") {
+      std::printf("renders (%.0f s): %s/index.md\n", st.render_s, ro.renders_dir.c_str());
+    }
     if (o->update_baseline) {
       if (!st.complete) throw Error("--update-baseline: the run is not complete (a shard?)");
       const std::string path =

@@ -92,6 +92,9 @@ Trajectory read_trajectory_csv(const std::string& path) {
       double v = 0.0;
       const auto r = std::from_chars(cell.data(), cell.data() + cell.size(), v);
       const bool numeric = !cell.empty() && r.ec == std::errc() && r.ptr == cell.data() + cell.size();
+      if (!cell.empty() && r.ec == std::errc::result_out_of_range && r.ptr == cell.data() + cell.size()) {
+        fail(line_no, "column '" + header[c] + "': value " + cell + " is out of the range of a double");
+      }
       if (!numeric) {
         fail(line_no, "column '" + header[c] + "': expected a number, got '" + cell + "'");
       }

@@ -1,6 +1,8 @@
 #include "furrow/experiments/demos.h"
 
 #include <cerrno>
+#include <charconv>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -65,47 +67,102 @@ std::vector<sim::Demonstration> read_demos(const std::string& dir, const sim::Ta
   const std::string path = dir + "/index.csv";
   std::ifstream in(path);
   if (!in) throw Error(path + ": cannot open file (" + std::strerror(errno) + ")");
+  const std::vector<std::string> columns = {"target_id", "target_x", "target_y", "target_z",
+                                            "joints_file", "tool_file", "duration_s", "segment_ends",
+                                            "segment_names", "events", "key_sample"};
+  const std::vector<std::string> tool_columns = {"x", "y", "z", "qw", "qx", "qy", "qz"};
+  std::vector<std::string> expected_segments;
+  for (const sim::SegmentSpec& seg : task.segments) expected_segments.push_back(seg.name);
   std::string line;
   std::getline(in, line);
   std::vector<sim::Demonstration> demos;
   int line_no = 1;
   while (std::getline(in, line)) {
     ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
-    const std::vector<std::string> cells = split(line, ',');
-    if (cells.size() < 9) {
-      throw Error(path + ": line " + std::to_string(line_no) + ": expected 10 cells, got " +
-                  std::to_string(cells.size()));
+    const auto fail = [&](const std::string& what) {
+      throw Error(path + ": line " + std::to_string(line_no) + ": " + what);
+    };
+    std::vector<std::string> cells = split(line, ',');
+    if (!line.empty() && line.back() == ',') cells.emplace_back();
+    // files written before events and key_sample existed have 9 cells
+    if (cells.size() < 9 || cells.size() > columns.size()) {
+      fail("expected 9 to " + std::to_string(columns.size()) + " cells, got " + std::to_string(cells.size()));
     }
+    const auto integer = [&](const std::string& cell, const std::string& column) {
+      int v = 0;
+      const auto r = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+      if (cell.empty() || r.ec != std::errc() || r.ptr != cell.data() + cell.size()) {
+        fail("column '" + column + "': expected an integer, got '" + cell + "'");
+      }
+      return v;
+    };
+    const auto number = [&](size_t c) {
+      const std::string& cell = cells[c];
+      double v = 0.0;
+      const auto r = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+      if (cell.empty() || r.ec != std::errc() || r.ptr != cell.data() + cell.size() || !std::isfinite(v)) {
+        fail("column '" + columns[c] + "': expected a finite number, got '" + cell + "'");
+      }
+      return v;
+    };
     sim::Demonstration d;
     d.task = task.name;
-    try {
-      d.target_id = std::stoi(cells[0]);
-      d.target = Eigen::Vector3d(std::stod(cells[1]), std::stod(cells[2]), std::stod(cells[3]));
-      for (const std::string& e : split(cells[7], ';')) d.segment_end.push_back(std::stoi(e));
-    } catch (const std::exception&) {
-      throw Error(path + ": line " + std::to_string(line_no) + ": expected numbers in '" + line + "'");
-    }
+    d.target_id = integer(cells[0], columns[0]);
+    d.target = Eigen::Vector3d(number(1), number(2), number(3));
+    for (const std::string& e : split(cells[7], ';')) d.segment_end.push_back(integer(e, columns[7]));
     d.segment_names = split(cells[8], ';');
-    std::vector<std::string> expected;
-    for (const sim::SegmentSpec& seg : task.segments) expected.push_back(seg.name);
-    if (d.segment_names != expected) {
-      throw Error(path + ": line " + std::to_string(line_no) + ": segments '" + cells[8] +
-                  "' are not those of task '" + task.name + "' (" + task.source + ")");
+    if (d.segment_names != expected_segments) {
+      fail("column 'segment_names': segments '" + cells[8] + "' are not those of task '" + task.name + "' (" +
+           task.source + ")");
     }
-    if (cells.size() > 10) d.key_sample = std::atoi(cells[10].c_str());
+    if (d.segment_end.size() != d.segment_names.size()) {
+      fail("column 'segment_ends': expected " + std::to_string(d.segment_names.size()) + " sample indices, got '" +
+           cells[7] + "'");
+    }
+    if (cells.size() > 10) d.key_sample = integer(cells[10], columns[10]);
     if (cells.size() > 9) {
       for (const std::string& e : split(cells[9], ';')) {
         const size_t at = e.find('@');
-        if (at == std::string::npos) continue;
-        d.events.push_back({std::stoi(e.substr(at + 1)), 0, e.substr(0, at)});
+        if (at == std::string::npos || at == 0) fail("column 'events': expected NAME@SAMPLE, got '" + e + "'");
+        d.events.push_back({integer(e.substr(at + 1), "events"), 0, e.substr(0, at)});
       }
     }
     d.joints = read_trajectory_csv(dir + "/" + cells[4]);
     d.tool = read_trajectory_csv(dir + "/" + cells[5]);
-    if (d.segment_end.empty() || d.segment_end.back() != d.tool.n_samples() - 1) {
-      throw Error(path + ": line " + std::to_string(line_no) + ": segment_ends must end at the last sample (" +
-                  std::to_string(d.tool.n_samples() - 1) + ")");
+    const int n = d.tool.n_samples();
+    if (d.tool.names != tool_columns) {
+      fail(cells[5] + ": expected the columns t,x,y,z,qw,qx,qy,qz of the tool frame");
+    }
+    if (d.joints.n_columns() != sim::chain_home().size()) {
+      fail(cells[4] + ": expected " + std::to_string(sim::chain_home().size()) + " joint columns, got " +
+           std::to_string(d.joints.n_columns()));
+    }
+    if (d.joints.n_samples() != n) {
+      fail(cells[4] + " has " + std::to_string(d.joints.n_samples()) + " samples, " + cells[5] + " " +
+           std::to_string(n) + ": they must be the same recording");
+    }
+    // segment ends: increasing, each segment at least one step long, the last at the last sample
+    for (size_t s = 0; s < d.segment_end.size(); ++s) {
+      const int previous = s == 0 ? 0 : d.segment_end[s - 1];
+      if (d.segment_end[s] <= previous) {
+        fail("column 'segment_ends': segment " + std::to_string(s) + " ends at sample " +
+             std::to_string(d.segment_end[s]) + ", not after " + std::to_string(previous));
+      }
+    }
+    if (d.segment_end.back() != n - 1) {
+      fail("column 'segment_ends': the last segment must end at the last sample (" + std::to_string(n - 1) +
+           "), got " + std::to_string(d.segment_end.back()));
+    }
+    for (const sim::DemoEvent& e : d.events) {
+      if (e.sample < 0 || e.sample >= n) {
+        fail("column 'events': " + e.name + "@" + std::to_string(e.sample) + " is outside samples 0.." +
+             std::to_string(n - 1));
+      }
+    }
+    if (d.key_sample < 0 || d.key_sample >= n) {
+      fail("column 'key_sample': " + std::to_string(d.key_sample) + " is outside samples 0.." + std::to_string(n - 1));
     }
     demos.push_back(std::move(d));
   }

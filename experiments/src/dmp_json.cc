@@ -97,15 +97,17 @@ json dmp_to_json(const dmp::DmpParams& p) {
 dmp::DmpParams dmp_from_json(const json& j, const std::string& source) {
   const Reader r(source);
   if (!j.is_object()) throw Error(source + ": expected a JSON object, got " + j.type_name());
-  if (r.string(j, "format") != kFormat) r.fail("format", "expected '" + std::string(kFormat) + "'");
+  const std::string format = r.string(j, "format");
+  if (format != kFormat) r.fail("format", "expected \"" + std::string(kFormat) + "\", got " + json(format).dump());
   if (r.number(j, "version") != kVersion) {
     r.fail("version", "expected " + std::to_string(kVersion) + ", got " + j.at("version").dump());
   }
   dmp::DmpParams p;
+  const std::string formulation = r.string(j, "formulation");
   try {
-    p.formulation = dmp::parse_formulation(r.string(j, "formulation"));
-  } catch (const Error& e) {
-    throw Error(source + ": field '" + e.what());
+    p.formulation = dmp::parse_formulation(formulation);
+  } catch (const Error&) {
+    r.fail("formulation", "expected \"ijspeert\", \"relative\" or \"pastor2009\", got " + json(formulation).dump());
   }
   p.alpha_y = r.number(j, "alpha_y");
   p.beta_y = r.number(j, "beta_y");
@@ -171,7 +173,7 @@ dmp::DmpParams load_dmp(const std::string& path) {
   json j;
   try {
     in >> j;
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for a number like 1e999
     throw Error(path + ": malformed JSON (" + e.what() + ")");
   }
   return dmp_from_json(j, path);

@@ -215,6 +215,7 @@ struct EpisodeRunner::Impl {
   Impl(const sim::TaskSpec& t, const kinematics::Chain& c, std::vector<sim::Demonstration> d,
        const sim::ModelPtr& model)
       : task(t), chain(c), demos(std::move(d)), executor(t, model), ik(c, "gripper_grasping_frame") {
+    executor.stop_at_failure(kTrackingTol);  // a collision or a tracking failure ends the run
     for (size_t i = 0; i < demos.size(); ++i) {
       if (demos[i].target_id != static_cast<int>(i)) {
         throw Error(task.source + ": demonstration " + std::to_string(i) + " is for target " +

@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -14,7 +16,15 @@ namespace furrow::io {
 void run_gnuplot(const std::string& script, const std::string& png) {
   const std::string tmp = png + ".tmp." + std::to_string(::getpid());
   const std::string script_path = tmp + ".gp";
-  std::ofstream(script_path) << "out = '" << tmp << "'\n" << script;
+  {
+    std::ofstream file(script_path);
+    file << "out = '" << tmp << "'\n" << script;
+    file.close();
+    if (!file) {
+      std::remove(script_path.c_str());
+      throw Error(png + ": cannot write the gnuplot script " + script_path + " (" + std::strerror(errno) + ")");
+    }
+  }
   const std::string cmd = "gnuplot " + script_path + " 2>&1";
   FILE* pipe = ::popen(cmd.c_str(), "r");
   if (!pipe) throw Error(png + ": cannot start gnuplot");
@@ -27,6 +37,23 @@ void run_gnuplot(const std::string& script, const std::string& png) {
   if (status != 0 || !std::filesystem::exists(tmp)) {
     std::remove(tmp.c_str());
     throw Error(png + ": gnuplot failed (is gnuplot installed? ./furrow installs gnuplot-nox): " + output);
+  }
+  // gnuplot exits 0 on a full disk with the PNG cut short: a whole PNG ends with its IEND chunk
+  static const std::string kIend("IEND\xae\x42\x60\x82", 8);
+  std::ifstream written(tmp, std::ios::binary | std::ios::ate);
+  const std::streamoff size = written.tellg();
+  std::string tail(8, '\0');
+  if (size >= 8) {
+    written.seekg(size - 8);
+    written.read(tail.data(), 8);
+  }
+  if (size < 8 || tail != kIend) {
+    std::remove(tmp.c_str());
+    std::error_code ec;
+    const auto space = std::filesystem::space(std::filesystem::path(png).parent_path(), ec);
+    const bool full = !ec && space.available < (1u << 20);
+    throw Error(png + ": gnuplot wrote an incomplete PNG (" + std::to_string(size) + " bytes" +
+                (full ? std::string(": ") + std::strerror(ENOSPC) : std::string()) + ")");
   }
   std::filesystem::rename(tmp, png);
 }

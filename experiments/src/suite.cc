@@ -25,6 +25,7 @@
 
 #include "furrow/experiments/csv.h"
 #include "furrow/experiments/demos.h"
+#include "furrow/experiments/render_episode.h"
 #include "furrow/experiments/task_yaml.h"
 #include "furrow/experiments/yaml_reader.h"
 #include "furrow/planner/error.h"
@@ -90,7 +91,7 @@ std::string first_line_of(const std::string& command) {
 }
 
 /// manifest.json: what produced these results (suite, seeds, revision, versions, machine, time).
-void write_manifest(const SuiteSpec& suite, const RunOptions& o, double wall_s, int episodes_run) {
+void write_manifest(const SuiteSpec& suite, const RunOptions& o, const RunStats& stats, const std::string& gl) {
   nlohmann::json m;
   m["suite"] = suite.name;
   m["suite_file"] = suite.source;
@@ -105,10 +106,12 @@ void write_manifest(const SuiteSpec& suite, const RunOptions& o, double wall_s, 
   m["cores"] = std::thread::hardware_concurrency();
   m["jobs"] = o.jobs;
   m["shard"] = std::to_string(o.shard) + "/" + std::to_string(o.shards);
-  m["gl_renderer"] = "none: this run renders nothing";
-  m["episodes_run"] = episodes_run;
-  m["wall_time_s"] = wall_s;
-  m["episodes_per_second"] = wall_s > 0.0 ? episodes_run / wall_s : 0.0;
+  m["gl_renderer"] = gl;
+  m["render_policy"] = o.render;
+  m["episodes_run"] = stats.ran;
+  m["wall_time_s"] = stats.wall_s;  // the episodes and the results, without rendering
+  m["render_time_s"] = stats.render_s;
+  m["episodes_per_second"] = stats.wall_s > 0.0 ? stats.ran / stats.wall_s : 0.0;
   struct rusage usage {};
   ::getrusage(RUSAGE_SELF, &usage);
   m["peak_memory_mb"] = static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
@@ -327,24 +330,181 @@ class Progress {
   double drawn_ = -1e9;
 };
 
-/// Writes a journal's results (episodes.csv, summary.json, report.md, plots/) into `out`.
-void write_results(const SuiteSpec& suite, const std::map<long, std::string>& journal, const std::string& out) {
-  const detail::Results results = detail::summarize(suite, journal);
+/// Writes a journal's results (episodes.csv, summary.json, report.md, plots/) into `out`;
+/// report.md links to renders_dir's index.md unless it is "".
+detail::Results write_results(const SuiteSpec& suite, const std::map<long, std::string>& journal,
+                              const std::string& out, const std::string& renders_dir) {
+  detail::Results results = detail::summarize(suite, journal);
   std::string csv = csv_header() + "\n";
   for (const detail::Row& r : results.rows) csv += r.text + "\n";
   io::write_file_atomically(out + "/episodes.csv", csv);
   io::write_file_atomically(out + "/summary.json", results.summary.dump(2) + "\n");
   const std::vector<std::string> plots = detail::write_plots(suite, results, out);
-  io::write_file_atomically(out + "/report.md", detail::report_markdown(suite, results.summary, plots));
+  const std::string renders =
+      renders_dir.empty() ? "" : std::filesystem::relative(renders_dir + "/index.md", out).string();
+  io::write_file_atomically(out + "/report.md", detail::report_markdown(suite, results.summary, plots, renders));
+  return results;
 }
 
-/// The suite file's text, kept beside its results (merge and report read it back).
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot read (" + std::strerror(errno) + ")");
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+/// The suite as it runs, kept beside its results as suite.yaml (merge and report read it back):
+/// the file's text, or, when --seed replaced its demo_seeds, the file with those seeds.
+std::string suite_text(const SuiteSpec& suite) {
+  const std::string text = read_text(suite.source);
+  if (load_suite(suite.source).demo_seeds == suite.demo_seeds) return text;
+  YAML::Node root = YAML::Load(text);
+  root["demo_seeds"] = suite.demo_seeds;
+  root["demo_seeds"].SetStyle(YAML::EmitterStyle::Flow);
+  YAML::Emitter out;
+  out << root;
+  return "# " + suite.source + " with demo_seeds from --seed\n" + std::string(out.c_str()) + "\n";
+}
+
+/// What the episodes of a suite share, read-only, across the workers: per task (and plant) the
+/// task, its scene, and per demonstrator seed the demonstrations and an outcome cache. Session
+/// 3 runs harvesting's demonstrations (recorded in the lab) on the plant scene. prepare()
+/// every episode, then record() the demonstrations, before the workers start.
+class Settings {
+ public:
+  explicit Settings(const kinematics::Chain& chain) : chain_(chain) {}
+
+  void prepare(const Episode& e) {
+    Setting& s = settings_[{e.task, e.session == 3}];
+    if (!s.model) {
+      s.task = io::load_task_by_name(e.task);
+      if (e.session == 3) s.task = episode::plant_task(s.task);
+      s.model = sim::load_model(s.task.scene);
+      if (e.session == 3) s.fruits = episode::plant_fruits(s.model, s.task.scene);
+    }
+    if (!s.outcomes.count(e.seed)) s.outcomes[e.seed] = episode::make_outcome_cache();
+  }
+
+  /// Records the demonstrations of every setting and seed prepared, on `jobs` threads.
+  void record(int jobs) {
+    std::vector<std::pair<Setting*, std::uint64_t>> work;
+    for (auto& [key, s] : settings_) {
+      for (const auto& [seed, cache] : s.outcomes) work.emplace_back(&s, seed);
+    }
+    std::vector<std::vector<sim::Demonstration>> demos(work.size()), truth(work.size());
+    std::atomic<size_t> next{0};
+    std::string failure;
+    std::mutex mutex;
+    const auto worker = [&]() {
+      for (size_t j = next++; j < work.size(); j = next++) {
+        try {
+          const auto& [s, seed] = work[j];
+          demos[j] = io::record_task_demos(s->task, chain_, seed);
+          if (!s->fruits.empty()) truth[j] = episode::plant_truth(s->task, chain_, s->fruits, seed);
+        } catch (const std::exception& e) {
+          std::lock_guard<std::mutex> guard(mutex);
+          if (failure.empty()) failure = e.what();
+        }
+      }
+    };
+    std::vector<std::thread> threads;
+    for (int t = 0; t < std::min<int>(jobs, static_cast<int>(work.size())); ++t) threads.emplace_back(worker);
+    for (std::thread& t : threads) t.join();
+    if (!failure.empty()) throw Error(failure);
+    for (size_t j = 0; j < work.size(); ++j) {
+      work[j].first->demos[work[j].second] = std::move(demos[j]);
+      work[j].first->truth[work[j].second] = std::move(truth[j]);
+    }
+  }
+
+  /// A runner for one worker; `share` its outcomes with the other workers'.
+  std::unique_ptr<episode::EpisodeRunner> runner(const Episode& e, bool share) const {
+    const Setting& s = at(e);
+    auto r = std::make_unique<episode::EpisodeRunner>(s.task, chain_, s.demos.at(e.seed), s.model);
+    if (share) r->share_outcomes(s.outcomes.at(e.seed));
+    return r;
+  }
+  const sim::TaskSpec& task(const Episode& e) const { return at(e).task; }
+  const sim::ModelPtr& model(const Episode& e) const { return at(e).model; }
+  /// The episode's target position (a grid target, or session 3's fruit).
+  Eigen::Vector3d target(const Episode& e) const {
+    return e.session == 3 ? at(e).fruits[size_t(e.target)] : at(e).task.target(e.target);
+  }
+  /// The demonstration at the episode's target (NPE's reference).
+  const sim::Demonstration& truth(const Episode& e) const {
+    const Setting& s = at(e);
+    return (e.session == 3 ? s.truth : s.demos).at(e.seed)[size_t(e.target)];
+  }
+
+ private:
+  struct Setting {
+    sim::TaskSpec task;
+    sim::ModelPtr model;
+    std::map<std::uint64_t, std::vector<sim::Demonstration>> demos;  // by seed
+    std::map<std::uint64_t, std::vector<sim::Demonstration>> truth;  // session 3: at the fruits
+    std::vector<Eigen::Vector3d> fruits;
+    std::map<std::uint64_t, std::shared_ptr<episode::OutcomeCache>> outcomes;  // by seed
+  };
+  const Setting& at(const Episode& e) const { return settings_.at({e.task, e.session == 3}); }
+
+  const kinematics::Chain& chain_;
+  std::map<std::pair<std::string, bool>, Setting> settings_;  // (task, on the plant)
+};
+
+/// Renders the episodes the policy selects from a whole suite's rows (in the suite's order),
+/// with `jobs` threads, into renders_dir, and writes its index.md. Returns the GL renderer
+/// ("" when nothing was rendered). Without GL: a warning, and no more rendering.
+std::string render_selected(const SuiteSpec& suite, const std::vector<detail::Row>& rows, const RunOptions& o,
+                            int jobs) {
+  std::vector<render::RenderCandidate> candidates;
+  for (const detail::Row& r : rows) {
+    candidates.push_back({r.session, r.task, r.label(), r.target, r.success, r.reason, r.guard});
+  }
+  const std::vector<size_t> selected = render::select_for_render(render::parse_render_policy(o.render), candidates);
+  if (selected.empty()) return "";
+  std::vector<Episode> chosen;
+  for (size_t i : selected) {
+    const detail::Row& r = rows[i];
+    chosen.push_back({r.session, r.task, episode::MethodSpec{r.method, r.db_size, r.guard, 50}, r.seed, r.target});
+  }
+  const kinematics::Chain chain = io::load_tiago_chain();
+  Settings settings(chain);
+  for (const Episode& e : chosen) settings.prepare(e);
+  settings.record(jobs);
+  std::vector<render::RenderedEpisode> rendered(chosen.size());
+  std::atomic<size_t> next{0};
+  std::atomic<bool> no_gl{false};
+  std::mutex mutex;
+  std::string gl;
+  Progress progress(suite.name + " renders", chosen.size(), o.progress_tty);
+  const auto worker = [&]() {
+    for (size_t j = next++; j < chosen.size() && !g_interrupted && !no_gl; j = next++) {
+      const Episode& e = chosen[j];
+      const auto runner = settings.runner(e, false);
+      const std::string task_dir = e.session == 3 ? "harvesting_plant" : e.task;
+      rendered[j] = render::render_episode(*runner, settings.task(e), settings.model(e), e.spec, e.target,
+                                           settings.truth(e), "", render::episode_dir(o.renders_dir, task_dir, e.spec,
+                                                                                      e.target, e.seed),
+                                           o.render_settings);
+      std::lock_guard<std::mutex> guard(mutex);
+      if (rendered[j].no_gl() && !no_gl.exchange(true)) {
+        std::fprintf(stderr, "furrow: warning: %s; rendering nothing more (as --render none)\n",
+                     rendered[j].error.c_str());
+      }
+      if (gl.empty()) gl = rendered[j].gl_renderer;
+      progress.episode_done(rendered[j].error.empty());
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int t = 0; t < jobs; ++t) threads.emplace_back(worker);
+  for (std::thread& t : threads) t.join();
+  std::vector<render::RenderedEpisode> done;
+  for (render::RenderedEpisode& r : rendered) {
+    if (!r.dir.empty()) done.push_back(std::move(r));
+  }
+  render::write_render_index(o.renders_dir, done, suite.name);
+  return gl;
 }
 
 }  // namespace
@@ -357,49 +517,27 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
   std::error_code ec;
   std::filesystem::create_directories(o.out, ec);
   if (ec) throw Error(o.out + ": cannot create the output folder (" + ec.message() + ")");
-  const OutputLock lock(o.out);
+  const OutputLock output_lock(o.out);
   const std::string journal_path = o.out + "/journal.csv";
   if (!o.resume && std::filesystem::exists(journal_path)) {
     throw Error(journal_path + ": a journal is already there; use --resume to go on, or another --out");
   }
   std::map<long, std::string> done = read_journal(journal_path);
   repair_journal(journal_path, done);
-  io::write_file_atomically(o.out + "/suite.yaml", read_text(suite.source));
+  io::write_file_atomically(o.out + "/suite.yaml", suite_text(suite));
 
   const std::vector<Episode> episodes = enumerate(suite);
   std::vector<long> todo;
-  for (long i = 0; i < static_cast<long>(episodes.size()); ++i) {
-    if (i % o.shards == o.shard - 1 && !done.count(i)) todo.push_back(i);
+  const long n = static_cast<long>(episodes.size());
+  for (long i = n * (o.shard - 1) / o.shards; i < n * o.shard / o.shards; ++i) {
+    if (!done.count(i)) todo.push_back(i);
   }
 
-  // shared, read-only: tasks, models, demonstrations (recorded before the workers start).
-  // Session 3 runs harvesting's demonstrations (recorded in the lab) on the plant scene.
   const kinematics::Chain chain = io::load_tiago_chain();
-  struct Setting {
-    sim::TaskSpec task;
-    sim::ModelPtr model;
-    std::map<std::uint64_t, std::vector<sim::Demonstration>> demos;   // by seed
-    std::map<std::uint64_t, std::vector<sim::Demonstration>> truth;   // session 3: at the fruits
-    std::vector<Eigen::Vector3d> fruits;
-    std::map<std::uint64_t, std::shared_ptr<episode::OutcomeCache>> outcomes;  // by seed, for every worker
-  };
-  std::map<std::pair<std::string, bool>, Setting> settings;  // (task, on the plant)
-  for (long i : todo) {
-    const Episode& e = episodes[static_cast<size_t>(i)];
-    const bool plant = e.session == 3;
-    Setting& s = settings[{e.task, plant}];
-    if (!s.model) {
-      s.task = io::load_task_by_name(e.task);
-      if (plant) s.task = episode::plant_task(s.task);
-      s.model = sim::load_model(s.task.scene);
-      if (plant) s.fruits = episode::plant_fruits(s.model, s.task.scene);
-    }
-    if (!s.demos.count(e.seed)) {
-      s.demos[e.seed] = io::record_task_demos(s.task, chain, e.seed);
-      if (plant) s.truth[e.seed] = episode::plant_truth(s.task, chain, s.fruits, e.seed);
-      s.outcomes[e.seed] = episode::make_outcome_cache();
-    }
-  }
+  Settings settings(chain);
+  for (long i : todo) settings.prepare(episodes[static_cast<size_t>(i)]);
+  const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  settings.record(jobs);
 
   FILE* journal = std::fopen(journal_path.c_str(), "ab");
   if (!journal) throw Error(journal_path + ": cannot append (" + std::strerror(errno) + ")");
@@ -411,7 +549,6 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
   Progress progress(suite.name, todo.size(), o.progress_tty);
   g_interrupted = false;
   const auto previous_handler = std::signal(SIGINT, on_sigint);
-  const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const auto worker = [&]() {
     std::map<std::tuple<std::string, std::uint64_t, bool>, std::unique_ptr<episode::EpisodeRunner>> runners;
     try {
@@ -419,15 +556,10 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
         const long i = todo[j];
         const Episode& e = episodes[static_cast<size_t>(i)];
         const bool plant = e.session == 3;
-        const Setting& s = settings.at({e.task, plant});
         auto& runner = runners[{e.task, e.seed, plant}];
-        if (!runner) {
-          runner = std::make_unique<episode::EpisodeRunner>(s.task, chain, s.demos.at(e.seed), s.model);
-          runner->share_outcomes(s.outcomes.at(e.seed));
-        }
+        if (!runner) runner = settings.runner(e, true);
         const episode::EpisodeResult r =
-            plant ? runner->run_at(e.spec, s.fruits[size_t(e.target)], e.target, s.truth.at(e.seed)[size_t(e.target)])
-                  : runner->run(e.spec, e.target);
+            plant ? runner->run_at(e.spec, settings.target(e), e.target, settings.truth(e)) : runner->run(e.spec, e.target);
         const std::string line = std::to_string(i) + "," + row(e, r) + "\n";
         std::lock_guard<std::mutex> lock(io_mutex);
         if (std::fputs(line.c_str(), journal) < 0 || std::fflush(journal) != 0) {
@@ -460,9 +592,19 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
 
   done = read_journal(journal_path);
   stats.complete = done.size() == episodes.size();
-  if (stats.complete) write_results(suite, done, o.out);
   stats.wall_s = std::chrono::duration<double>(Clock::now() - started).count();
-  write_manifest(suite, o, stats.wall_s, stats.ran);
+  std::string gl = "none: this run renders nothing";
+  if (stats.complete) {
+    const bool rendering = o.render != "none" && !stats.interrupted;
+    const detail::Results results = write_results(suite, done, o.out, rendering ? o.renders_dir : "");
+    if (rendering) {
+      const Clock::time_point t0 = Clock::now();
+      const std::string used = render_selected(suite, results.rows, o, jobs);
+      stats.render_s = std::chrono::duration<double>(Clock::now() - t0).count();
+      if (!used.empty()) gl = used;
+    }
+  }
+  write_manifest(suite, o, stats, gl);
   return stats;
 }
 
@@ -479,10 +621,10 @@ void merge(const SuiteSpec& suite, const std::vector<std::string>& dirs, const s
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (ec) throw Error(out + ": cannot create the output folder (" + ec.message() + ")");
-  const OutputLock lock(out);
-  io::write_file_atomically(out + "/suite.yaml", read_text(suite.source));
+  const OutputLock output_lock(out);
+  io::write_file_atomically(out + "/suite.yaml", suite_text(suite));
   repair_journal(out + "/journal.csv", all);
-  write_results(suite, all, out);
+  write_results(suite, all, out, "");
 }
 
 void report(const std::string& dir) {
@@ -493,8 +635,8 @@ void report(const std::string& dir) {
     throw Error(dir + "/journal.csv: holds " + std::to_string(journal.size()) + " of the suite's " +
                 std::to_string(n) + " episodes; finish the run with --resume (or merge its shards) first");
   }
-  const OutputLock lock(dir);
-  write_results(suite, journal, dir);
+  const OutputLock output_lock(dir);
+  write_results(suite, journal, dir, "");
 }
 
 }  // namespace furrow::suite

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -86,7 +87,8 @@ std::string image_link(const std::vector<std::string>& plots, const std::string&
 
 }  // namespace
 
-std::string report_markdown(const SuiteSpec& suite, const json& summary, const std::vector<std::string>& plots) {
+std::string report_markdown(const SuiteSpec& suite, const json& summary, const std::vector<std::string>& plots,
+                            const std::string& renders_index) {
   std::ostringstream md;
   const bool guard = shown_guard(suite);
   const std::string shown = guard ? "with the workspace guard" : "without the workspace guard";
@@ -207,7 +209,12 @@ std::string report_markdown(const SuiteSpec& suite, const json& summary, const s
           "left out of the mean). furrow's errors are those of a simulated servo tracking a planned path; the "
           "paper's include a real robot's calibration and perception.\n\n";
   }
-  md << "## Files\n\n- `episodes.csv`: one row per episode; `summary.json`: every figure above and the p-values\n"
+  md << "## Files\n\n";
+  if (!renders_index.empty()) {
+    md << "- [the rendered episodes](" << renders_index << "): contact sheets of the sampled failures and "
+          "successes, failures first, and their frames\n";
+  }
+  md << "- `episodes.csv`: one row per episode; `summary.json`: every figure above and the p-values\n"
         "- `plots/`: the figures; `manifest.json`: revision, versions, machine, wall time, peak memory\n";
   return md.str();
 }
@@ -344,6 +351,7 @@ std::string fig10_script(const SuiteSpec& suite, const sim::TaskSpec& task, cons
     if (!npe.count(r.label())) methods.push_back(r.label());
     npe[r.label()][r.target] = r.npe;
   }
+  if (methods.empty()) return "";
   std::map<std::string, double> largest;
   double top = 0.0;
   for (const auto& [m, v] : npe) {
@@ -432,14 +440,15 @@ std::vector<std::string> write_plots(const SuiteSpec& suite, const Results& resu
   const json& summary = results.summary;
   if (!summary.contains("sessions")) return written;
   const bool guard = shown_guard(suite);
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) {
+    std::fprintf(stderr, "furrow: warning: gnuplot is not installed (./furrow installs gnuplot-nox): no plots\n");
+    return written;
+  }
   std::filesystem::create_directories(out + "/plots");
   const auto draw = [&](const std::string& name, const std::string& script) {
-    try {
-      io::run_gnuplot(script, out + "/" + name);
-      written.push_back(name);
-    } catch (const Error& e) {
-      std::fprintf(stderr, "furrow: warning: %s not drawn: %s\n", name.c_str(), e.what());
-    }
+    if (script.empty()) return;  // no data for it
+    io::run_gnuplot(script, out + "/" + name);  // a failure (a full disk) is an error, not a gap
+    written.push_back(name);
   };
   const json& sessions = summary.at("sessions");
   if (sessions.contains("1")) draw("plots/fig8_session1.png", fig8_script(suite, sessions.at("1"), guard));

@@ -40,9 +40,10 @@ struct Results {
 };
 Results summarize(const SuiteSpec& suite, const std::map<long, std::string>& journal);
 
-/// report.md: furrow's figures beside the paper's, with the plots it links (names in `plots`).
+/// report.md: furrow's figures beside the paper's, with the plots it links (names in `plots`)
+/// and the renders' index (a path relative to the report; "" if none).
 std::string report_markdown(const SuiteSpec& suite, const nlohmann::json& summary,
-                            const std::vector<std::string>& plots);
+                            const std::vector<std::string>& plots, const std::string& renders_index);
 
 /// The paper's Figs. 8-11 for these results, drawn with gnuplot into out/plots/. Returns the
 /// files written (relative to `out`). A plot gnuplot cannot draw is a warning, not an error.

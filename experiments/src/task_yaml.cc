@@ -2,11 +2,14 @@
 
 #include <filesystem>
 
+#include "furrow/experiments/csv.h"
 #include "furrow/experiments/yaml_reader.h"
 #include "furrow/planner/error.h"
 
 namespace furrow::io {
 namespace {
+
+constexpr int kMaxGridSide = 1000;  // rows and columns of a target grid
 
 sim::Approach parse_approach(const YamlReader& r, const YAML::Node& n, const std::string& key) {
   const std::string a = r.string(n, key);
@@ -116,7 +119,17 @@ sim::TaskSpec load_task(const std::string& path) {
   t.column_step = r.vec3(r.child(grid, "grid", "column_step"), "grid.column_step");
   t.rows = r.integer(r.child(grid, "grid", "rows"), "grid.rows");
   t.columns = r.integer(r.child(grid, "grid", "columns"), "grid.columns");
-  if (t.rows < 1 || t.columns < 1) r.fail(grid, "grid", "expected at least 1 row and 1 column (an empty grid)");
+  if (t.rows < 1 || t.columns < 1) {
+    r.fail(grid, "grid", "expected at least 1 row and 1 column (an empty grid), got rows " +
+                             std::to_string(t.rows) + ", columns " + std::to_string(t.columns));
+  }
+  // bounded so that rows * columns (the target ids) cannot overflow
+  for (const auto& [name, value] : {std::pair<const char*, int>{"rows", t.rows}, {"columns", t.columns}}) {
+    if (value > kMaxGridSide) {
+      r.fail(grid[name], std::string("grid.") + name,
+             "expected at most " + std::to_string(kMaxGridSide) + ", got " + std::to_string(value));
+    }
+  }
   if (t.rows * t.columns > 1 && (t.row_step.norm() == 0.0 && t.rows > 1)) {
     r.fail(grid["row_step"], "grid.row_step", "is zero: every row would sit on the same targets");
   }
@@ -137,7 +150,8 @@ sim::TaskSpec load_task(const std::string& path) {
   t.boundary_targets[0] = target_id(boundary[0], "boundary_targets[0]");
   t.boundary_targets[1] = target_id(boundary[1], "boundary_targets[1]");
   if (t.boundary_targets[0] == t.boundary_targets[1]) {
-    r.fail(boundary, "boundary_targets", "the two boundary targets must differ");
+    r.fail(boundary, "boundary_targets",
+           "the two boundary targets must differ, got " + std::to_string(t.boundary_targets[0]) + " twice");
   }
   t.middle_target = target_id(r.child(root, "", "middle_target"), "middle_target");
 
@@ -146,8 +160,11 @@ sim::TaskSpec load_task(const std::string& path) {
   r.check_keys(ws, "workspace", {"min", "max"});
   t.workspace.min = r.vec3(r.child(ws, "workspace", "min"), "workspace.min");
   t.workspace.max = r.vec3(r.child(ws, "workspace", "max"), "workspace.max");
-  if ((t.workspace.max - t.workspace.min).minCoeff() <= 0.0) {
-    r.fail(ws, "workspace", "max must exceed min on every axis");
+  for (int axis = 0; axis < 3; ++axis) {
+    if (!(t.workspace.max(axis) > t.workspace.min(axis))) {
+      r.fail(ws, "workspace", std::string("max must exceed min on every axis, got ") + "xyz"[axis] + ": min " +
+                                  format_double(t.workspace.min(axis)) + ", max " + format_double(t.workspace.max(axis)));
+    }
   }
   const YAML::Node tol = r.child(root, "", "tolerances");
   r.check_keys(tol, "tolerances", {"position_m", "orientation_rad"});

@@ -26,7 +26,7 @@ YamlReader::YamlReader(const std::string& path) : path_(path) {
   } catch (const YAML::Exception& e) {
     throw Error(path + ": cannot read YAML: " + e.msg);
   }
-  if (!root_.IsMap()) throw Error(path + ": expected a YAML map at the top level");
+  if (!root_.IsMap()) throw Error(path + ": expected a YAML map at the top level, got " + show(root_));
 }
 
 void YamlReader::fail(const YAML::Node& node, const std::string& key, const std::string& what) const {

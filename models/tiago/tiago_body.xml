@@ -26,7 +26,7 @@
 -->
 <mujoco model="tiago_body">
   <compiler angle="radian" autolimits="false"/>
-  <option timestep="0.002" integrator="Euler"/>
+  <option timestep="0.004" integrator="Euler"/>
   <size nconmax="200" njmax="600"/>
   <visual>
     <global offwidth="640" offheight="480"/>

@@ -101,11 +101,26 @@ void DmpParams::validate() const {
   const auto field = [](const std::string& what) { throw Error("DMP " + what); };
   if (!(tau > 0.0) || !std::isfinite(tau)) field("tau " + num(tau) + " [s] must be > 0");
   if (!(dt > 0.0) || !std::isfinite(dt)) field("dt " + num(dt) + " [s] must be > 0");
-  if (!(alpha_y > 0.0) || !(beta_y > 0.0) || !(alpha_x > 0.0)) {
-    field("gains alpha_y, beta_y, alpha_x must be > 0");
+  for (const auto& [name, gain] : {std::pair<const char*, double>{"alpha_y", alpha_y}, {"beta_y", beta_y}, {"alpha_x", alpha_x}}) {
+    if (!(gain > 0.0) || !std::isfinite(gain)) field(std::string("gain ") + name + " " + num(gain) + " must be > 0");
   }
   if (basis.size() < 2 || basis.widths.size() != basis.centers.size()) {
     field("basis: expected >= 2 kernels with one width each");
+  }
+  for (int k = 0; k < basis.size(); ++k) {
+    if (!std::isfinite(basis.centers(k))) field("basis: kernel " + std::to_string(k) + " has centre " + num(basis.centers(k)));
+    if (!(basis.widths(k) > 0.0) || !std::isfinite(basis.widths(k))) {
+      field("basis: kernel " + std::to_string(k) + " has width " + num(basis.widths(k)) + ", expected > 0");
+    }
+  }
+  for (int d = 0; d < n; ++d) {
+    // the names become a CSV header after 't'
+    if (dof_names[d].empty() || dof_names[d] == "t" || dof_names[d].find_first_of(",\r\n") != std::string::npos) {
+      field("DoF " + std::to_string(d) + " name '" + dof_names[d] + "' cannot be a CSV column (empty, 't', or with , or a line break)");
+    }
+    for (int e = 0; e < d; ++e) {
+      if (dof_names[d] == dof_names[e]) field("DoF name '" + dof_names[d] + "' appears twice");
+    }
   }
   if (y0.size() != n || g.size() != n) {
     field("y0/g: expected " + std::to_string(n) + " values, got " + std::to_string(y0.size()) +
@@ -126,7 +141,7 @@ void DmpParams::validate() const {
       field("orientation weights: expected 3 x " + std::to_string(basis.size()));
     }
     if (!orientation_weights.allFinite() || !q0.coeffs().allFinite() ||
-        !qg.coeffs().allFinite()) {
+        !qg.coeffs().allFinite() || !orientation_e0.allFinite()) {
       field("orientation contains a non-finite value");
     }
     if (std::abs(q0.norm() - 1.0) > 1e-6 || std::abs(qg.norm() - 1.0) > 1e-6) {

@@ -183,6 +183,7 @@ struct Executor::Impl {
   Eigen::Vector3d crate_pos = Eigen::Vector3d::Zero();
   bool has_crate = false, has_rack = false, has_stand = false;
   double frame_fps = 0.0;  ///< 0: no frames
+  double stop_tracking_tol = 0.0;  ///< > 0: stop at the first collision or this tracking error
 
   Impl(const TaskSpec& t, const ModelPtr& mp) : task(t), model(&mp), m(mp.get()) {
     install_mujoco_handlers();
@@ -269,6 +270,13 @@ Executor::~Executor() = default;
 
 ExecutionResult Executor::run(const JointPlan& plan, const Eigen::Vector3d& target) {
   return impl_->run(plan, target);
+}
+
+void Executor::stop_at_failure(double tracking_tolerance) {
+  if (!(tracking_tolerance >= 0.0)) {
+    throw furrow::Error("stop_at_failure: expected a tolerance >= 0, got " + fmt(tracking_tolerance));
+  }
+  impl_->stop_tracking_tol = tracking_tolerance;
 }
 
 void Executor::record_frames(double fps) {
@@ -612,6 +620,12 @@ ExecutionResult Executor::Impl::run(const JointPlan& plan, const Eigen::Vector3d
         pour_max_dist = std::max(pour_max_dist, horizontal_distance(spout, target));
       }
     }
+
+    // the episode has failed: nothing after this changes that
+    if (stop_tracking_tol > 0.0 && (!result.collisions.empty() || result.max_tracking_error > stop_tracking_tol)) {
+      result.stopped_at = d->time;
+      break;
+    }
   }
 
   // goal
@@ -620,6 +634,9 @@ ExecutionResult Executor::Impl::run(const JointPlan& plan, const Eigen::Vector3d
   bool goal = false;
   if (result.unstable) {
     detail_out << "unstable: " << result.unstable_message;
+  } else if (result.stopped_at >= 0.0) {
+    detail_out << "stopped at t = " << fmt(result.stopped_at) << " s: "
+               << (result.collisions.empty() ? "tracking error " + fmt(result.max_tracking_error) + " m" : "a collision");
   } else if (task.name == "digging" && trowel >= 0) {
     const bool dug = dig_best_dist <= tol;
     // back in the rack: the blade's tip in the cup (the trowel may lean on the cup's wall)

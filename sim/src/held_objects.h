@@ -10,7 +10,7 @@
 /// step (linear velocity in the world frame, angular velocity in the body frame, MuJoCo's free
 /// joint convention), so that at release the object leaves with the hand's velocity.
 /// Why kinematic and not a spring through xfrc_applied: a spring stiff enough to hold a 0.45 kg
-/// can within a millimetre at 2 ms steps sits at the edge of explicit stability
+/// can within a millimetre at 2-4 ms steps sits at the edge of explicit stability
 /// (k dt^2 / m ~ 1), and the trowel in the soil would need a spring stronger than the soil
 /// contact; a kinematic carry is exact, unconditionally stable and deterministic. Its cost: the
 /// held object pushes nothing back on the hand (the soil does not resist the scoop, the load's

@@ -8,9 +8,28 @@ namespace {
 
 constexpr int kErrorBufferSize = 1024;
 
-std::string trim(std::string s) {
-  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
-  return s;
+// MuJoCo's message on one line: its lines (the error, then "Element 'geom', line 8") joined by
+// "; ", blank ones dropped, so that the CLI prints a one-line error
+std::string trim(const std::string& s) {
+  std::string out, line;
+  const auto flush = [&] {
+    const size_t a = line.find_first_not_of(" \t\r");
+    const size_t b = line.find_last_not_of(" \t\r");
+    // (a lone quote closes the message of an <include>d file)
+    if (a != std::string::npos && line.substr(a, b - a + 1) != "'") {
+      out += (out.empty() ? "" : "; ") + line.substr(a, b - a + 1);
+    }
+    line.clear();
+  };
+  for (const char c : s) {
+    if (c == '\n') {
+      flush();
+    } else {
+      line += c;
+    }
+  }
+  flush();
+  return out;
 }
 
 // compile result -> owning pointer, or furrow::Error naming the source

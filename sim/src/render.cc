@@ -3,7 +3,10 @@
 #include <furrow/sim/render.h>
 #include <png.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <cstring>
+#include <mutex>
 
 namespace furrow::sim {
 
@@ -22,6 +25,7 @@ void write_png(const std::string& path, const RgbImage& image) {
   png.width = static_cast<png_uint_32>(image.width);
   png.height = static_cast<png_uint_32>(image.height);
   png.format = PNG_FORMAT_RGB;
+  png.flags = PNG_IMAGE_FLAG_FAST;  // about 3x faster to encode, files about 1.3x larger
   if (!png_image_write_to_file(&png, path.c_str(), 0, image.pixels.data(), 0, nullptr)) {
     throw furrow::Error(path + ": cannot write PNG: " + png.message);
   }
@@ -48,29 +52,80 @@ RgbImage read_png(const std::string& path) {
 
 // ---------------------------------------------------------------- OSMesa renderer
 
+RenderQuality parse_render_quality(const std::string& name) {
+  if (name == "fast") return RenderQuality::kFast;
+  if (name == "quality") return RenderQuality::kQuality;
+  throw furrow::Error("render quality '" + name + "': expected fast or quality");
+}
+
+std::string to_string(RenderQuality quality) {
+  return quality == RenderQuality::kQuality ? "quality" : "fast";
+}
+
+namespace {
+
+constexpr int kQualitySamples = 4;  // MSAA samples of the quality preset
+// shadow map side [px]: the scenes ask for 2048, whose depth pass per light costs software GL
+// 4x the pixels of 1024 (and 27x those of a 640 x 480 image) for edges a 640 x 480 frame
+// cannot show
+constexpr int kQualityShadowSize = 1024;
+
+// MuJoCo loads its GL entry points (GLAD) in the first mjr_makeContext of the process, and
+// Mesa's context creation is not documented as reentrant: creating and destroying contexts is
+// serialised. Rendering itself runs in parallel, each thread on its own context.
+std::mutex& gl_setup_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+void check_gl_enabled() {
+  const char* env = std::getenv("FURROW_GL");
+  if (env && (std::string(env) == "none" || std::string(env) == "disable")) {
+    throw furrow::Error(std::string("offscreen rendering unavailable: FURROW_GL=") + env +
+                        " switches rendering off");
+  }
+}
+
+void flip_rows(const std::vector<unsigned char>& bottom_up, RgbImage& image) {
+  image.pixels.resize(bottom_up.size());
+  const std::size_t row = static_cast<std::size_t>(image.width) * 3;
+  for (int y = 0; y < image.height; ++y) {
+    std::memcpy(image.pixels.data() + static_cast<std::size_t>(y) * row,
+                bottom_up.data() + static_cast<std::size_t>(image.height - 1 - y) * row, row);
+  }
+}
+
+}  // namespace
+
 struct OffscreenRenderer::Impl {
   const ModelPtr& model;
   int width;
   int height;
+  RenderQuality quality;
   OSMesaContext gl = nullptr;
   std::vector<unsigned char> gl_buffer;  // OSMesa's colour buffer (RGBA), unused by mjr
+  std::vector<unsigned char> bottom_up;  // mjr_readPixels scratch
   mjvScene scene;
   mjvOption option;
   mjrContext context;
   bool context_made = false;
 
-  Impl(const ModelPtr& m, int w, int h) : model(m), width(w), height(h) {
+  Impl(const ModelPtr& m, int w, int h, RenderQuality q) : model(m), width(w), height(h), quality(q) {
     mjv_defaultScene(&scene);
     mjv_defaultOption(&option);
     mjr_defaultContext(&context);
   }
   ~Impl() {
+    std::lock_guard<std::mutex> lock(gl_setup_mutex());
     if (context_made) {
       OSMesaMakeCurrent(gl, gl_buffer.data(), GL_UNSIGNED_BYTE, buffer_width(), buffer_height());
       mjr_freeContext(&context);
     }
     mjv_freeScene(&scene);
-    if (gl) OSMesaDestroyContext(gl);
+    if (gl) {
+      if (OSMesaGetCurrentContext() == gl) OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+      OSMesaDestroyContext(gl);
+    }
   }
   int buffer_width() const { return model->vis.global.offwidth; }
   int buffer_height() const { return model->vis.global.offheight; }
@@ -79,11 +134,40 @@ struct OffscreenRenderer::Impl {
                            buffer_height())) {
       throw furrow::Error(model_source(model) + ": OSMesaMakeCurrent failed");
     }
+    mjr_setBuffer(mjFB_OFFSCREEN, &context);
+  }
+  void check_viewport(int w, int h) const {
+    if (w < 1 || h < 1 || w > width || h > height) {
+      throw furrow::Error(model_source(model) + ": viewport " + std::to_string(w) + " x " +
+                          std::to_string(h) + " outside 1 x 1 .. " + std::to_string(width) + " x " +
+                          std::to_string(height) + " (the renderer's size)");
+    }
+  }
+  void draw_text(const OverlayText& t, const mjrRect& viewport) {
+    const auto put = [&](int grid, const std::string& a, const std::string& b) {
+      if (!a.empty() || !b.empty()) {
+        mjr_overlay(mjFONT_NORMAL, grid, viewport, a.c_str(), b.empty() ? nullptr : b.c_str(), &context);
+      }
+    };
+    put(mjGRID_TOPLEFT, t.top_left, t.top_left2);
+    put(mjGRID_TOPRIGHT, t.top_right, t.top_right2);
+    put(mjGRID_BOTTOMLEFT, t.bottom_left, t.bottom_left2);
+    put(mjGRID_BOTTOMRIGHT, t.bottom_right, t.bottom_right2);
+  }
+  RgbImage read(const mjrRect& viewport) {
+    RgbImage image;
+    image.width = viewport.width;
+    image.height = viewport.height;
+    bottom_up.resize(static_cast<std::size_t>(image.width) * image.height * 3);
+    // mjr_readPixels is bottom-up (OpenGL), images are top-down
+    mjr_readPixels(bottom_up.data(), nullptr, viewport, &context);
+    flip_rows(bottom_up, image);
+    return image;
   }
 };
 
-OffscreenRenderer::OffscreenRenderer(const ModelPtr& model, int width, int height)
-    : impl_(std::make_unique<Impl>(model, width, height)) {
+OffscreenRenderer::OffscreenRenderer(const ModelPtr& model, int width, int height, RenderQuality quality)
+    : impl_(std::make_unique<Impl>(model, width, height, quality)) {
   install_mujoco_handlers();
   const int max_w = model->vis.global.offwidth;
   const int max_h = model->vis.global.offheight;
@@ -92,20 +176,34 @@ OffscreenRenderer::OffscreenRenderer(const ModelPtr& model, int width, int heigh
                         std::to_string(height) + " outside 1 x 1 .. " + std::to_string(max_w) +
                         " x " + std::to_string(max_h) + " (<visual><global offwidth offheight>)");
   }
+  check_gl_enabled();
 
+  std::lock_guard<std::mutex> lock(gl_setup_mutex());
   // software GL context: RGBA, 24-bit depth, 8-bit stencil, 8-bit accumulation
   impl_->gl = OSMesaCreateContextExt(GL_RGBA, 24, 8, 8, nullptr);
-  if (!impl_->gl) throw furrow::Error(model_source(model) + ": OSMesaCreateContextExt failed");
+  if (!impl_->gl) {
+    throw furrow::Error(model_source(model) +
+                        ": offscreen rendering unavailable: OSMesaCreateContextExt failed (libosmesa6)");
+  }
   impl_->gl_buffer.resize(static_cast<std::size_t>(max_w) * max_h * 4);
-  impl_->make_current();
+  if (!OSMesaMakeCurrent(impl_->gl, impl_->gl_buffer.data(), GL_UNSIGNED_BYTE, max_w, max_h)) {
+    throw furrow::Error(model_source(model) + ": offscreen rendering unavailable: OSMesaMakeCurrent failed");
+  }
 
-  // MuJoCo rendering context and scene
-  mjv_makeScene(model.get(), &impl_->scene, 2000);
-  mjr_makeContext(model.get(), &impl_->context, mjFONTSCALE_100);
+  // MuJoCo rendering context (multisampling from a private copy of the model) and scene
+  mjv_makeScene(model.get(), &impl_->scene, kMaxGeoms);
+  impl_->scene.flags[mjRND_SHADOW] = quality == RenderQuality::kQuality;
+  impl_->scene.flags[mjRND_REFLECTION] = quality == RenderQuality::kQuality;
+  ModelPtr copy(mj_copyModel(nullptr, model.get()), ModelDeleter{model_source(model)});
+  if (!copy) throw furrow::Error(model_source(model) + ": cannot copy the model for rendering");
+  copy->vis.quality.offsamples = quality == RenderQuality::kQuality ? kQualitySamples : 0;
+  copy->vis.quality.shadowsize = std::min(copy->vis.quality.shadowsize, kQualityShadowSize);
+  const int font_scale = mjFONTSCALE_100;
+  mjr_makeContext(copy.get(), &impl_->context, font_scale);
   impl_->context_made = true;
   mjr_setBuffer(mjFB_OFFSCREEN, &impl_->context);
   if (impl_->context.currentBuffer != mjFB_OFFSCREEN) {
-    throw furrow::Error(model_source(model) + ": offscreen framebuffer not available");
+    throw furrow::Error(model_source(model) + ": offscreen rendering unavailable: no offscreen framebuffer");
   }
   const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   gl_renderer_ = renderer ? renderer : "";
@@ -113,34 +211,80 @@ OffscreenRenderer::OffscreenRenderer(const ModelPtr& model, int width, int heigh
 
 OffscreenRenderer::~OffscreenRenderer() = default;
 
-RgbImage OffscreenRenderer::render(const mjData* d, const std::string& camera) {
+int OffscreenRenderer::width() const { return impl_->width; }
+int OffscreenRenderer::height() const { return impl_->height; }
+RenderQuality OffscreenRenderer::quality() const { return impl_->quality; }
+int OffscreenRenderer::text_line_height() const { return impl_->context.charHeight; }
+int OffscreenRenderer::text_char_width() const {
+  int sum = 0;
+  for (int c = 'a'; c <= 'z'; ++c) sum += impl_->context.charWidth[c];
+  return std::max(1, sum / 26);
+}
+
+RgbImage OffscreenRenderer::render(const mjData* d, const std::string& camera, const Overlay& overlay) {
+  return render(d, camera, overlay, impl_->width, impl_->height);
+}
+
+RgbImage OffscreenRenderer::render(const mjData* d, const std::string& camera, const Overlay& overlay,
+                                   int w, int h) {
+  impl_->check_viewport(w, h);
   const mjModel* m = impl_->model.get();
   mjvCamera cam;
   mjv_defaultCamera(&cam);
   cam.type = mjCAMERA_FIXED;
   cam.fixedcamid = camera_id(impl_->model, camera);
 
-  // draw the scene into the offscreen buffer
   impl_->make_current();
-  mjr_setBuffer(mjFB_OFFSCREEN, &impl_->context);
-  mjv_updateScene(m, const_cast<mjData*>(d), &impl_->option, nullptr, &cam, mjCAT_ALL,
-                  &impl_->scene);
-  const mjrRect viewport = {0, 0, impl_->width, impl_->height};
-  mjr_render(viewport, &impl_->scene, &impl_->context);
-
-  // read back: mjr_readPixels is bottom-up, images are top-down
-  RgbImage image;
-  image.width = impl_->width;
-  image.height = impl_->height;
-  std::vector<unsigned char> bottom_up(static_cast<std::size_t>(image.width) * image.height * 3);
-  mjr_readPixels(bottom_up.data(), nullptr, viewport, &impl_->context);
-  image.pixels.resize(bottom_up.size());
-  const std::size_t row = static_cast<std::size_t>(image.width) * 3;
-  for (int y = 0; y < image.height; ++y) {
-    std::memcpy(image.pixels.data() + static_cast<std::size_t>(y) * row,
-                bottom_up.data() + static_cast<std::size_t>(image.height - 1 - y) * row, row);
+  mjvScene& scn = impl_->scene;
+  mjv_updateScene(m, const_cast<mjData*>(d), &impl_->option, nullptr, &cam, mjCAT_ALL, &scn);
+  for (const OverlayGeom& g : overlay.geoms) {
+    if (scn.ngeom >= scn.maxgeom) break;
+    mjvGeom* geom = scn.geoms + scn.ngeom;
+    const mjtNum size[3] = {g.radius, g.radius, g.radius};
+    const mjtNum pos[3] = {g.a[0], g.a[1], g.a[2]};
+    mjv_initGeom(geom, mjGEOM_SPHERE, size, pos, nullptr, g.rgba.data());
+    if (g.shape == OverlayGeom::Shape::kSegment) {
+      mjv_makeConnector(geom, mjGEOM_CAPSULE, g.radius, g.a[0], g.a[1], g.a[2], g.b[0], g.b[1], g.b[2]);
+    } else if (g.shape == OverlayGeom::Shape::kLine) {
+      mjv_makeConnector(geom, mjGEOM_LINE, g.radius, g.a[0], g.a[1], g.a[2], g.b[0], g.b[1], g.b[2]);
+    }
+    geom->category = mjCAT_DECOR;
+    geom->objtype = mjOBJ_UNKNOWN;
+    geom->objid = -1;
+    geom->emission = 0.3f;
+    geom->specular = 0.2f;
+    ++scn.ngeom;
   }
-  return image;
+  const mjrRect viewport = {0, 0, w, h};
+  mjr_render(viewport, &scn, &impl_->context);
+  impl_->draw_text(overlay.text, viewport);
+  return impl_->read(viewport);
+}
+
+RgbImage OffscreenRenderer::render_text(const OverlayText& text, int w, int h) {
+  impl_->check_viewport(w, h);
+  impl_->make_current();
+  const mjrRect viewport = {0, 0, w, h};
+  mjr_rectangle(viewport, 0.12f, 0.12f, 0.14f, 1.0f);
+  impl_->draw_text(text, viewport);
+  return impl_->read(viewport);
+}
+
+std::string probe_gl_renderer() {
+  check_gl_enabled();
+  std::lock_guard<std::mutex> lock(gl_setup_mutex());
+  OSMesaContext gl = OSMesaCreateContextExt(GL_RGBA, 24, 8, 8, nullptr);
+  if (!gl) throw furrow::Error("offscreen rendering unavailable: OSMesaCreateContextExt failed (libosmesa6)");
+  std::vector<unsigned char> buffer(16 * 16 * 4);
+  std::string name;
+  if (OSMesaMakeCurrent(gl, buffer.data(), GL_UNSIGNED_BYTE, 16, 16)) {
+    const char* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    name = r ? r : "";
+    OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+  }
+  OSMesaDestroyContext(gl);
+  if (name.empty()) throw furrow::Error("offscreen rendering unavailable: OSMesaMakeCurrent failed");
+  return name;
 }
 
 void render_scene_png(const std::string& scene_xml, const std::string& camera,

@@ -237,7 +237,7 @@ TEST_F(TiagoModelTest, HomeKeyframeIsFurrowHome) {
 }
 
 TEST_F(TiagoModelTest, ModelSettingsFor222) {
-  EXPECT_LE(model_->opt.timestep, 0.002);
+  EXPECT_DOUBLE_EQ(model_->opt.timestep, 0.004);  // why: models/tiago/README.md
   EXPECT_EQ(model_->opt.integrator, mjINT_EULER);
   EXPECT_EQ(model_->vis.global.offwidth, 640);
   EXPECT_EQ(model_->vis.global.offheight, 480);

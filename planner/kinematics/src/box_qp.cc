@@ -21,7 +21,9 @@ BoxQpWorkspace::BoxQpWorkspace(int n) { resize(n); }
 
 void BoxQpWorkspace::resize(int n) {
   h_free.setZero(n, n);
-  llt = Eigen::LLT<Eigen::MatrixXd>(n);
+  // factor the identity to size the storage: moving in LLT(n) copied its uninitialised m_info
+  // (UBSan: an invalid ComputationInfo load)
+  llt.compute(Eigen::MatrixXd::Identity(n, n));
   grad.setZero(n);
   step.setZero(n);
   trial.setZero(n);

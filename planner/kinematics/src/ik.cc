@@ -50,7 +50,7 @@ IkSolver::IkSolver(const Chain& chain, const std::string& frame_link, const IkOp
                              &q_, &q_trial_, &q_saved_, &q_best_}) {
     v->setZero(n);
   }
-  llt_ = Eigen::LLT<Eigen::MatrixXd>(n);
+  llt_.compute(Eigen::MatrixXd::Identity(n, n));  // sizes its storage (not LLT(n): see box_qp.cc)
   qp_.resize(n);
 
   // default posture: mid-range (Liegeois 1977), 0 for unbounded joints

@@ -14,7 +14,8 @@
 /// nominal end pose for that target (task YAML, without the demonstrator's jitter). The goal
 /// orientation is left to the method (conventional: the demo's; proposed/interp: interpolated).
 ///
-/// Success, paper Sec. IV.B.1 and DESIGN.md, first failure wins:
+/// Success, paper Sec. IV.B.1 and DESIGN.md, first failure wins (the execution stops at the
+/// first collision or tracking failure, so of those two the earlier one is the reason):
 ///   degenerate   a conventional fit is undefined (a demo DoF with g == y0)
 ///   workspace    a planned sample outside the task's workspace box (the paper's own rule,
 ///                reported alone as paper_success)

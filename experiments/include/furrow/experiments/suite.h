@@ -27,7 +27,11 @@
 ///   summary.json   per session, task and method: SR, paper SR, NPE, HLI and the grasp errors
 ///                  (mean, SD), DBT; M_i per task; session 2's pairwise Wilcoxon tests
 ///   report.md      the paper's figures beside furrow's; plots/*.png, the paper's Figs. 8-11
-///   manifest.json  suite, seeds, git revision, versions, machine, wall time, peak memory
+///   manifest.json  suite, seeds, git revision, versions, GL renderer, machine, wall and render
+///                  time, episodes per second, peak memory
+/// With a render policy other than none, the selected episodes of a whole run are rendered
+/// afterwards into renders_dir (frames, contact sheets, index.md; render_episode.h), and
+/// report.md links to its index.
 /// episodes.csv, summary.json, report.md and plots/ are written when the journal holds every
 /// episode (a whole run, `furrow merge` of all shards, or `furrow report`).
 
@@ -37,6 +41,7 @@
 #include <vector>
 
 #include "furrow/experiments/episode.h"
+#include "furrow/experiments/render_episode.h"
 
 namespace furrow::suite {
 
@@ -75,9 +80,15 @@ struct RunOptions {
   std::string out;        ///< output folder
   int jobs = 0;           ///< worker threads; 0: the number of cores
   int shard = 1;          ///< this shard, 1..shards
-  int shards = 1;         ///< episodes i with i % shards == shard - 1 are this shard's
+  /// Shard I of N runs the I-th of N contiguous blocks of the suite's episodes (n (I-1) / N
+  /// up to n I / N): neighbours share tasks, demonstrations and plans (the outcome cache).
+  int shards = 1;
   bool resume = false;    ///< skip the episodes already in out/journal.csv
   bool progress_tty = false;  ///< redraw a progress bar in place (stderr is a terminal)
+  /// After a whole run: none | failures | sample | all (render_episode.h), into renders_dir.
+  std::string render = "none";
+  std::string renders_dir;
+  render::RenderSettings render_settings;
 };
 
 struct RunStats {
@@ -85,7 +96,8 @@ struct RunStats {
   int failed = 0;            ///< of which failed
   bool interrupted = false;  ///< Ctrl-C stopped it (what finished is in the journal)
   bool complete = false;     ///< the journal holds every episode: the results were written
-  double wall_s = 0.0;
+  double wall_s = 0.0;     ///< the episodes and the results
+  double render_s = 0.0;   ///< rendering, after them
 };
 
 /// Runs the shard's episodes, then writes the results if the journal is whole. Ctrl-C (SIGINT)

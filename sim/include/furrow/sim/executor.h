@@ -12,7 +12,7 @@
 ///    harvesting fruit at the target, held there by a virtual stem; the seed in its tray; the
 ///    hole / seed row is the target itself). The task object is the free object nearest to
 ///    the target (the only one, except on harvesting_plant.xml).
-///  - Interpolation: the plan's q is interpolated to the 2 ms physics step by a cubic Hermite
+///  - Interpolation: the plan's q is interpolated to the 4 ms physics step by a cubic Hermite
 ///    spline whose knot velocities are central differences (Catmull-Rom; one-sided at the
 ///    ends); the feedforward acceleration is the linear interpolation of the knot accelerations
 ///    (central differences of the knot velocities: a 5-point stencil, 4x less encoder noise
@@ -105,6 +105,7 @@ struct ExecutionResult {
   std::string goal_detail;        ///< what was measured, e.g. "seed 0.004 m from the hole"
   Trajectory executed_tool;       ///< t,x,y,z,qw,qx,qy,qz of the grasp site at the plan's rate
   std::vector<StateFrame> frames; ///< every 1/fps of simulated time (Executor::record_frames)
+  double stopped_at = -1.0;       ///< the time stop_at_failure stopped the run [s]; -1: it did not
   int n_steps = 0;                ///< mj_step calls
   double physics_ms = 0.0;        ///< wall time inside mj_step [ms]
   double total_ms = 0.0;          ///< wall time of run() [ms]
@@ -120,6 +121,12 @@ class Executor {
   /// Runs `plan` for the episode at `target` [m] (which places the task's objects: the hole,
   /// the seed row, the fruit). Deterministic: the same plan and target give the same bytes.
   ExecutionResult run(const JointPlan& plan, const Eigen::Vector3d& target);
+
+  /// Stop a run at its first unintended contact, or when the grasp site leaves the plan by more
+  /// than `tracking_tolerance` [m]: the episode has failed, and simulating the rest would only
+  /// cost time (goal_met is then false, collisions hold the first one). 0 (the default): run
+  /// every plan to its end. \throws furrow::Error if the tolerance is negative.
+  void stop_at_failure(double tracking_tolerance);
 
   /// Record a StateFrame every 1/fps of simulated time from t = 0 (and the last state) in
   /// ExecutionResult::frames; 0 (the default) records none. \throws furrow::Error if fps < 0.

@@ -1,0 +1,475 @@
+// Rendered episodes on disk: frames, contact sheet, MP4, index.md, the render policies, and
+// re-rendering from results or a plan file (render_episode.h).
+#include "furrow/experiments/render_episode.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <tuple>
+#include <sstream>
+
+#include "furrow/experiments/csv.h"
+#include "furrow/experiments/suite.h"
+#include "furrow/experiments/task_yaml.h"
+#include "furrow/kinematics/ik.h"
+#include "furrow/planner/error.h"
+#include "furrow/sim/model.h"
+
+namespace furrow::render {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr double kIkPositionTol = 2e-3;      // [m], as the episode runner's
+constexpr double kIkOrientationTol = 0.5;    // [rad]
+constexpr double kTrackingTol = 0.02;        // [m]
+
+std::string fixed3(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", v);
+  return buf;
+}
+
+std::string frame_name(int k) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "frame_%04d.png", k);
+  return buf;
+}
+
+bool ffmpeg_installed() {
+  static const bool installed = std::system("command -v ffmpeg > /dev/null 2>&1") == 0;
+  return installed;
+}
+
+void notice_no_ffmpeg() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    std::fprintf(stderr, "furrow: notice: ffmpeg is not installed: no episode.mp4 (frames and contact sheets only)\n");
+  });
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string sanitize(std::string label) {
+  std::replace(label.begin(), label.end(), '/', '-');
+  return label;
+}
+
+}  // namespace
+
+bool RenderedEpisode::no_gl() const { return error.find("offscreen rendering unavailable") != std::string::npos; }
+
+std::string default_camera(const std::string&) { return "front"; }
+
+std::string episode_dir(const std::string& renders_dir, const std::string& task, const episode::MethodSpec& spec,
+                        int target_id, std::uint64_t seed) {
+  std::string target = std::to_string(target_id);
+  if (seed != io::kDefaultDemoSeed) target += "-seed" + std::to_string(seed);
+  return (fs::path(renders_dir) / task / sanitize(spec.label()) / target).string();
+}
+
+std::string episode_title(const episode::EpisodeResult& r, const episode::MethodSpec& spec) {
+  return r.task + " | " + spec.label() + " | target " + std::to_string(r.target_id) + " (" + fixed3(r.target.x()) +
+         ", " + fixed3(r.target.y()) + ", " + fixed3(r.target.z()) + ")";
+}
+
+RenderedEpisode render_result(const episode::EpisodeResult& result, const sim::TaskSpec& task,
+                              const sim::ModelPtr& model, const sim::Demonstration& demo_at_target,
+                              const std::string& title, const std::string& out_dir, const RenderSettings& settings,
+                              sim::EpisodeRenderer* renderer) {
+  RenderedEpisode out;
+  out.task = result.task;
+  episode::MethodSpec spec;
+  spec.method = result.method;
+  spec.db_size = result.db_size;
+  spec.workspace_guard = result.workspace_guard;
+  out.method = spec.label();
+  out.target_id = result.target_id;
+  out.title = title.empty() ? episode_title(result, spec) : title;
+  out.success = result.success;
+  out.reason = result.reason;
+  out.detail = result.detail;
+  out.dir = out_dir;
+  out.camera = settings.camera.empty() ? default_camera(task.name) : settings.camera;
+  out.executed = !result.execution.frames.empty();
+  try {
+    if (!(settings.fps > 0.0)) throw Error("render: expected fps > 0, got " + std::to_string(settings.fps));
+    std::unique_ptr<sim::EpisodeRenderer> own;
+    if (!renderer) {
+      own = std::make_unique<sim::EpisodeRenderer>(model, settings.width, settings.height,
+                                                   sim::parse_render_quality(settings.quality));
+      renderer = own.get();
+    }
+    out.gl_renderer = renderer->renderer().gl_renderer();
+    sim::EpisodeOverlay overlay;
+    overlay.plan = result.plan.tool;
+    overlay.segment_end = result.plan.segment_end;
+    for (const sim::SegmentSpec& s : task.segments) overlay.segment_names.push_back(s.name);
+    overlay.demo = demo_at_target.tool;
+    overlay.target = result.target;
+    overlay.workspace = task.workspace;
+    overlay.collisions = result.execution.collisions;
+    overlay.title = out.title;
+    overlay.success = result.success;
+    overlay.reason = result.reason;
+    overlay.detail = result.detail;
+    overlay.executed = out.executed;
+    overlay.has_object_final = out.executed;
+    overlay.object_final = result.execution.object_final;
+    overlay.object_goal_is_target = task.name == "seeding";  // the seed's goal is the hole at the target
+    const double duration = result.plan.tool.n_samples() > 1 ? result.plan.tool.duration() : 0.0;
+    const std::vector<sim::StateFrame> frames =
+        out.executed ? result.execution.frames : sim::home_frames(model, duration, settings.fps);
+    renderer->set_episode(overlay, frames);
+
+    fs::create_directories(out_dir);
+    for (const auto& entry : fs::directory_iterator(out_dir)) {  // stale frames of an older render
+      const std::string name = entry.path().filename().string();
+      if (name.rfind("frame_", 0) == 0 && entry.path().extension() == ".png") fs::remove(entry.path());
+    }
+    for (int k = 0; k < renderer->n_frames(); ++k) {
+      sim::write_png((fs::path(out_dir) / frame_name(k)).string(), renderer->frame(k, out.camera));
+    }
+    out.n_frames = renderer->n_frames();
+    out.keyframes = renderer->keyframes();
+    out.contact_sheet = (fs::path(out_dir) / "contact_sheet.png").string();
+    sim::write_png(out.contact_sheet, renderer->contact_sheet(out.camera));
+
+    const std::string mp4 = (fs::path(out_dir) / "episode.mp4").string();
+    if (settings.mp4 && out.n_frames > 1) {
+      if (ffmpeg_installed()) {
+        const std::string cmd = "ffmpeg -y -loglevel error -framerate " + std::to_string(settings.fps) + " -i " +
+                                shell_quote((fs::path(out_dir) / "frame_%04d.png").string()) +
+                                " -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' -pix_fmt yuv420p -c:v libx264 " +
+                                shell_quote(mp4) + " < /dev/null";
+        if (std::system(cmd.c_str()) == 0) out.mp4 = mp4;
+        else out.error = "ffmpeg failed on " + out_dir;
+      } else {
+        notice_no_ffmpeg();
+      }
+    }
+  } catch (const furrow::Error& e) {
+    out.error = e.what();
+  } catch (const fs::filesystem_error& e) {
+    out.error = e.what();
+  }
+  return out;
+}
+
+RenderedEpisode render_episode(episode::EpisodeRunner& runner, const sim::TaskSpec& task, const sim::ModelPtr& model,
+                               const episode::MethodSpec& spec, int target_id,
+                               const sim::Demonstration& demo_at_target, const std::string& title,
+                               const std::string& out_dir, const RenderSettings& settings,
+                               sim::EpisodeRenderer* renderer) {
+  episode::EpisodeResult r;
+  runner.record_frames(settings.fps > 0.0 ? settings.fps : 10.0);
+  try {
+    const bool on_grid = target_id >= 0 && target_id < task.n_targets() &&
+                         (task.target(target_id) - demo_at_target.target).norm() == 0.0;
+    r = on_grid ? runner.run(spec, target_id) : runner.run_at(spec, demo_at_target.target, target_id, demo_at_target);
+  } catch (...) {
+    runner.record_frames(0.0);
+    throw;
+  }
+  runner.record_frames(0.0);
+  return render_result(r, task, model, demo_at_target, title.empty() ? episode_title(r, spec) : title, out_dir,
+                       settings, renderer);
+}
+
+// ---------------------------------------------------------------- index.md
+
+void write_render_index(const std::string& renders_dir, const std::vector<RenderedEpisode>& episodes,
+                        const std::string& suite_name) {
+  std::vector<std::string> tasks;
+  std::map<std::string, std::vector<std::string>> methods;
+  std::map<std::pair<std::string, std::string>, std::vector<const RenderedEpisode*>> groups;
+  int failures = 0;
+  for (const RenderedEpisode& e : episodes) {
+    if (std::find(tasks.begin(), tasks.end(), e.task) == tasks.end()) tasks.push_back(e.task);
+    std::vector<std::string>& m = methods[e.task];
+    if (std::find(m.begin(), m.end(), e.method) == m.end()) m.push_back(e.method);
+    groups[{e.task, e.method}].push_back(&e);
+    failures += !e.success;
+  }
+  const auto rel = [&](const std::string& path) {
+    return fs::path(path).lexically_relative(fs::path(renders_dir)).generic_string();
+  };
+  std::ostringstream md;
+  md << "# Rendered episodes" << (suite_name.empty() ? "" : ": " + suite_name) << "\n\n"
+     << episodes.size() << " episodes, " << failures << " failed. Grouped by task and method, failures first; "
+     << "each contact sheet shows 8-12 keyframes, the segment boundaries among them, and its folder holds every "
+     << "frame.\n\n"
+     << "Legend: **blue** planned tool path (**red** where it leaves the white workspace box, red spheres where "
+     << "it crosses out), **orange** the demonstration at that target, **yellow** the target, **red** spheres "
+     << "on the robot the contacts of a collision, the small blue sphere the planned tool position at that "
+     << "time. Episodes that failed before execution (workspace, ik, degenerate) show the robot at home with "
+     << "the plan.\n\n";
+  for (const std::string& task : tasks) {
+    md << "## " << task << "\n\n";
+    for (const std::string& method : methods[task]) {
+      std::vector<const RenderedEpisode*> g = groups[{task, method}];
+      std::stable_partition(g.begin(), g.end(), [](const RenderedEpisode* e) { return !e->success; });
+      md << "### " << method << "\n\n";
+      for (const RenderedEpisode* e : g) {
+        md << "#### " << (e->success ? "success" : "FAILED (" + e->reason + ")") << ": target " << e->target_id
+           << (e->session != 2 ? ", session " + std::to_string(e->session) : "") << "\n\n";
+        if (!e->detail.empty()) md << e->detail << "\n\n";
+        if (!e->error.empty()) {
+          md << "Not rendered: " << e->error << "\n\n";
+          continue;
+        }
+        md << "[frames](" << rel(e->dir) << "/) (" << e->n_frames << ", camera " << e->camera << ")";
+        if (!e->mp4.empty()) md << " · [mp4](" << rel(e->mp4) << ")";
+        md << "\n\n![" << e->title << "](" << rel(e->contact_sheet) << ")\n\n";
+      }
+    }
+  }
+  fs::create_directories(renders_dir);
+  io::write_file_atomically((fs::path(renders_dir) / "index.md").string(), md.str());
+}
+
+// ---------------------------------------------------------------- policies
+
+RenderPolicy parse_render_policy(const std::string& name) {
+  if (name == "none") return RenderPolicy::kNone;
+  if (name == "failures") return RenderPolicy::kFailures;
+  if (name == "sample") return RenderPolicy::kSample;
+  if (name == "all") return RenderPolicy::kAll;
+  throw Error("--render '" + name + "': expected none, failures, sample or all");
+}
+
+std::vector<std::size_t> select_for_render(RenderPolicy policy, const std::vector<RenderCandidate>& rows) {
+  std::vector<std::size_t> out;
+  const bool unguarded = std::any_of(rows.begin(), rows.end(), [](const RenderCandidate& r) { return !r.guard; });
+  std::set<std::tuple<std::string, std::string, std::string>> seen;  // (task, method, reason)
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const RenderCandidate& r = rows[i];
+    bool take = false;
+    switch (policy) {
+      case RenderPolicy::kNone: break;
+      case RenderPolicy::kFailures: take = !r.success; break;
+      case RenderPolicy::kAll: take = true; break;
+      case RenderPolicy::kSample:
+        if (r.guard && unguarded) break;
+        take = r.session == 3 || (r.session == 2 && seen.insert({r.task, r.method, r.reason}).second);
+        break;
+    }
+    if (take) out.push_back(i);
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------- furrow render
+
+RenderedEpisode render_results_row(const std::string& results_dir, long episode_id, const std::string& renders_dir,
+                                   const RenderSettings& settings) {
+  const std::string csv_path = (fs::path(results_dir) / "episodes.csv").string();
+  std::ifstream in(csv_path);
+  if (!in) throw Error(csv_path + ": cannot open (give --results the folder `furrow run --out` wrote)");
+  std::string line;
+  std::getline(in, line);
+  // columns by name (the header is suite::csv_header(); only these columns are read)
+  const std::vector<std::string> header = io::split(line, ',');
+  const auto column = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw Error(csv_path + ":1: no column '" + name + "' (not an episodes.csv of furrow run)");
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t c_session = column("session"), c_task = column("task"), c_method = column("method"),
+                    c_db = column("db_size"), c_guard = column("workspace_guard"), c_seed = column("demo_seed"),
+                    c_target = column("target_id");
+  long index = -1;
+  std::string row;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    if (++index == episode_id) {
+      row = line;
+      break;
+    }
+  }
+  if (episode_id < 0 || row.empty()) {
+    throw Error(csv_path + ": no episode " + std::to_string(episode_id) + " (ids are 0-based rows, 0.." +
+                std::to_string(index) + ")");
+  }
+  const std::vector<std::string> c = io::split(row, ',');
+  const std::string where = csv_path + ":" + std::to_string(episode_id + 2);
+  if (c.size() != header.size()) throw Error(where + ": " + std::to_string(c.size()) + " cells, the header has " +
+                                             std::to_string(header.size()));
+  int session = 0, db_size = 0, target_id = 0;
+  std::uint64_t seed = 0;
+  try {
+    session = std::stoi(c[c_session]);
+    db_size = std::stoi(c[c_db]);
+    seed = std::stoull(c[c_seed]);
+    target_id = std::stoi(c[c_target]);
+  } catch (const std::exception&) {
+    throw Error(where + ": malformed row '" + row + "'");
+  }
+  if (session == 3) throw Error(where + ": session 3 episodes (the plant) cannot be re-rendered by furrow render yet");
+  const suite::SuiteSpec s = suite::load_suite((fs::path(results_dir) / "suite.yaml").string());
+  episode::MethodSpec spec;
+  spec.method = c[c_method];
+  spec.db_size = db_size;
+  spec.workspace_guard = c[c_guard] == "1";
+  for (const episode::MethodSpec& m : s.methods) {
+    if (m.method == spec.method) {
+      spec.n_kernels = m.n_kernels;
+      break;
+    }
+  }
+  const sim::TaskSpec task = io::load_task_by_name(c[c_task]);
+  const kinematics::Chain chain = io::load_tiago_chain();
+  std::vector<sim::Demonstration> demos = io::record_task_demos(task, chain, seed);
+  const sim::ModelPtr model = sim::load_model(task.scene);
+  if (target_id < 0 || target_id >= task.n_targets()) throw Error(where + ": target_id " + std::to_string(target_id) + " outside the grid");
+  const sim::Demonstration truth = demos.at(static_cast<std::size_t>(target_id));
+  episode::EpisodeRunner runner(task, chain, std::move(demos), model);
+  const std::string root = renders_dir.empty() ? (fs::path("renders") / s.name).string() : renders_dir;
+  RenderedEpisode r = render_episode(runner, task, model, spec, target_id, truth, "",
+                                     episode_dir(root, task.name, spec, target_id, seed), settings);
+  r.session = session;
+  r.seed = seed;
+  return r;
+}
+
+RenderedEpisode render_plan_file(const std::string& plan_csv, const std::string& task_name,
+                                 const Eigen::Vector3d& target, int target_id, const std::string& out_dir,
+                                 const RenderSettings& settings) {
+  const sim::TaskSpec task = io::load_task_by_name(task_name);
+  const Trajectory file = io::read_trajectory_csv(plan_csv);
+  const std::vector<std::string> expected = {"x", "y", "z", "qw", "qx", "qy", "qz", "segment"};
+  if (file.names != expected) {
+    throw Error(plan_csv + ": expected the columns t,x,y,z,qw,qx,qy,qz,segment of `furrow plan`");
+  }
+  if (file.n_samples() < 2) throw Error(plan_csv + ": a plan needs at least 2 samples");
+  episode::TaskPlan plan;
+  plan.tool.t = file.t;
+  plan.tool.names = {"x", "y", "z", "qw", "qx", "qy", "qz"};
+  plan.tool.values = file.values.leftCols(7);
+  for (int k = 0; k < file.n_samples(); ++k) {
+    const double seg = file.values(k, 7);
+    if (k + 1 == file.n_samples() || file.values(k + 1, 7) != seg) plan.segment_end.push_back(k);
+  }
+  if (plan.segment_end.size() != task.segments.size()) {
+    throw Error(plan_csv + ": " + std::to_string(plan.segment_end.size()) + " segments, the task " + task.name +
+                " has " + std::to_string(task.segments.size()));
+  }
+  // posture and grasp events from the demonstration nearest the target, at the same phase
+  const kinematics::Chain chain = io::load_tiago_chain();
+  int nearest = 0;
+  for (int id = 1; id < task.n_targets(); ++id) {
+    if ((task.target(id) - target).norm() < (task.target(nearest) - target).norm()) nearest = id;
+  }
+  sim::Demonstrator demonstrator(task, chain);
+  const sim::Demonstration demo = demonstrator.record(nearest, io::kDefaultDemoSeed);
+  const sim::Demonstration truth = demonstrator.record_at(target, target_id, io::kDefaultDemoSeed);
+  const auto start = [](const std::vector<int>& ends, std::size_t s) { return s == 0 ? 0 : ends[s - 1]; };
+  Eigen::MatrixXd posture(file.n_samples(), chain.n_joints());
+  for (std::size_t s = 0; s < plan.segment_end.size(); ++s) {
+    const int pa = start(plan.segment_end, s), pb = plan.segment_end[s];
+    const int da = start(demo.segment_end, s), db = demo.segment_end[s];
+    for (int k = s == 0 ? 0 : pa + 1; k <= pb; ++k) {
+      const double w = pb > pa ? static_cast<double>(k - pa) / (pb - pa) : 0.0;
+      posture.row(k) = demo.joints.values.row(da + static_cast<int>(std::lround(w * (db - da))));
+    }
+    for (const sim::DemoEvent& e : demo.events) {
+      if (e.segment != static_cast<int>(s) || db == da) continue;
+      const double w = static_cast<double>(e.sample - da) / (db - da);
+      plan.events.push_back({pa + static_cast<int>(std::lround(w * (pb - pa))), e.segment, e.name});
+    }
+  }
+  episode::EpisodeResult r;
+  r.task = task.name;
+  r.method = "plan-file";
+  r.target_id = target_id;
+  r.target = target;
+  r.plan = plan;
+  r.paper_success = true;
+  for (int k = 0; k < plan.tool.n_samples(); ++k) {
+    const double v = task.workspace.violation(plan.tool.values.row(k).head<3>().transpose());
+    r.max_workspace_violation = std::max(r.max_workspace_violation, v);
+  }
+  r.paper_success = r.max_workspace_violation == 0.0;
+
+  // IK as the episode runner does it: warm-started, strict, then with a looser orientation
+  kinematics::IkOptions strict;
+  strict.position_tolerance = 1e-6;
+  strict.orientation_tolerance = 1e-5;
+  strict.max_restarts = 0;
+  strict.max_posture_step = 0.05;
+  kinematics::IkOptions loose = strict;
+  loose.orientation_weight = 0.005;
+  loose.orientation_tolerance = kIkOrientationTol;
+  kinematics::IkSolver ik(chain, "gripper_grasping_frame", strict);
+  sim::JointPlan joints;
+  joints.t = plan.tool.t;
+  joints.q.resize(plan.tool.n_samples(), chain.n_joints());
+  joints.tool = plan.tool.values.leftCols(3);
+  joints.events = plan.events;
+  joints.segment_end = plan.segment_end;
+  Eigen::VectorXd q = sim::chain_home();
+  std::string failure, detail;
+  for (int k = 0; k < plan.tool.n_samples() && failure.empty(); ++k) {
+    const auto row = plan.tool.values.row(k);
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = Eigen::Vector3d(row(0), row(1), row(2));
+    pose.linear() = Eigen::Quaterniond(row(3), row(4), row(5), row(6)).normalized().toRotationMatrix();
+    const Eigen::VectorXd previous = q;
+    ik.set_posture(posture.row(k).transpose());
+    kinematics::IkStatus st = ik.solve(pose, previous, q);
+    if (!st.success) {
+      ik.set_options(loose);
+      st = ik.solve(pose, previous, q);
+      ik.set_options(strict);
+    }
+    if (st.position_residual > kIkPositionTol || st.orientation_residual > kIkOrientationTol) {
+      failure = "ik";
+      detail = "IK cannot reach sample " + std::to_string(k) + " (t = " + fixed3(plan.tool.t(k)) + " s)";
+    }
+    joints.q.row(k) = q.transpose();
+  }
+  const sim::ModelPtr model = sim::load_model(task.scene);
+  if (failure.empty()) {
+    sim::Executor executor(task, model);
+    executor.record_frames(settings.fps > 0.0 ? settings.fps : 10.0);
+    r.execution = executor.run(joints, target);
+    const sim::ExecutionResult& e = r.execution;
+    r.max_tracking_error = e.max_tracking_error;
+    r.n_collisions = static_cast<int>(e.collisions.size());
+    if (e.unstable) {
+      failure = "unstable";
+      detail = e.unstable_message;
+    } else if (!e.collisions.empty()) {
+      const sim::ContactEvent& c = e.collisions.front();
+      failure = "collision";
+      detail = c.geom1 + " against " + c.geom2 + " at t = " + fixed3(c.t) + " s";
+    } else if (e.max_tracking_error > kTrackingTol) {
+      failure = "tracking";
+      detail = "the grasp site left the plan by " + fixed3(e.max_tracking_error) + " m";
+    } else if (!e.goal_met) {
+      failure = "goal";
+      detail = e.goal_detail;
+    } else {
+      detail = e.goal_detail;
+    }
+  }
+  r.reason = failure;
+  r.detail = detail;
+  r.success = failure.empty();
+  const std::string title = task.name + " | plan " + fs::path(plan_csv).filename().string() + " | target (" +
+                            fixed3(target.x()) + ", " + fixed3(target.y()) + ", " + fixed3(target.z()) + ")";
+  RenderedEpisode out = render_result(r, task, model, truth, title, out_dir, settings);
+  out.method = "plan-file";
+  return out;
+}
+
+}  // namespace furrow::render

@@ -1,0 +1,16 @@
+# The paper's protocol (Sec. IV.B): session 1, conventional-db with 1..25 demonstrations over the
+# 25 targets of every task (M_i: the smallest database with SR > 90 %); session 2, every method
+# over the 25 targets, with and without the workspace guard (conventional-db at M_i demos).
+suite: paper
+sessions: [1, 2]
+tasks: [harvesting, digging, seeding, irrigation]
+demo_seeds: [1]
+workspace_guard: [false, true]
+dbt_minutes_per_demo: 5          # the paper's recording time per demonstration
+methods:
+  - {method: conventional-1}
+  - {method: conventional-db}    # session 2: at M_i demos, from session 1
+  - {method: proposed-2}
+  - {method: pastor2009-1}
+  - {method: interp-n, db_size: 4}
+  - {method: interp-n, db_size: 9}

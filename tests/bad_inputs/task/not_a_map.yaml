@@ -1,0 +1,3 @@
+# a list instead of a map
+- task: seeding
+- scene: scenes/seeding.xml
