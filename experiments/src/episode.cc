@@ -429,6 +429,7 @@ struct EpisodeRunner::Impl {
     joints.tool = p.tool.values.leftCols(3);
     joints.events = p.events;
     joints.segment_end = p.segment_end;
+    joints.key_sample = p.key_sample;
     Eigen::VectorXd q = sim::chain_home();
     for (int k = 0; k < p.tool.n_samples(); ++k) {
       const auto row = p.tool.values.row(k);

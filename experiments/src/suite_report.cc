@@ -117,6 +117,22 @@ std::string report_markdown(const SuiteSpec& suite, const json& summary, const s
       furrow_total += m;
     }
     md << "| total | " << paper_total << " | " << furrow_total << " |\n";
+    // why: at k = 25 every target is planned from its own demonstration
+    const json& s1 = summary.at("sessions").value("1", json::object());
+    std::string why;
+    for (const auto& [task, ms] : s1.items()) {
+      const std::string label = "conventional-db/25" + std::string(guard ? "+guard" : "");
+      if (!ms.contains(label) || number(ms.at(label), "sr") > 90.0) continue;
+      why += "- **" + task + "**: at k = 25 SR is " + fmt("%.0f", number(ms.at(label), "sr")) + " %; failures: " +
+             failure_list(ms.at(label).value("failures", json::object())) + "\n";
+    }
+    if (!why.empty()) {
+      md << "\nWhere furrow needs more demonstrations than the paper, or never reaches 90 %: with k = 25 every "
+            "target is planned from its own demonstration (from the previous segment's planned end to the "
+            "segment's nominal end), so what fails there is the execution of the demonstrated motion itself on "
+            "furrow's robot: its arm grazing the head, the torso or the scene by more than 0.1 mm, a tracking "
+            "lag, or a missed goal. The paper's SR counted only its workspace rule.\n\n" << why;
+    }
     md << "\nThe database grows by farthest-point sampling from the middle target, so k demonstrations cover the "
           "grid evenly; a target is planned from its nearest demonstration. "
        << image_link(plots, "fig8", "Fig. 8: SR and NPE against the number of demonstrations") << "\n";
@@ -207,7 +223,10 @@ std::string report_markdown(const SuiteSpec& suite, const json& summary, const s
     }
     md << "\nThe grasp errors are measured where the execution reached the grasp (NaN rows, failed before it, are "
           "left out of the mean). furrow's errors are those of a simulated servo tracking a planned path; the "
-          "paper's include a real robot's calibration and perception.\n\n";
+          "paper's include a real robot's calibration and perception. Where furrow's SR is below the paper's "
+          "100 %, see the failures: the plant's stems and leaves are rigid collidable geoms here (a real leaf "
+          "yields to the gripper), every contact deeper than 0.1 mm fails the episode, and the fruits sit in 3-D "
+          "around the lab's vertical grid, so the plans extrapolate the lab's demonstrations.\n\n";
   }
   md << "## Files\n\n";
   if (!renders_index.empty()) {

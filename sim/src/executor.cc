@@ -622,7 +622,8 @@ ExecutionResult Executor::Impl::run(const JointPlan& plan, const Eigen::Vector3d
     }
 
     // the episode has failed: nothing after this changes that
-    if (stop_tracking_tol > 0.0 && (!result.collisions.empty() || result.max_tracking_error > stop_tracking_tol)) {
+    if (stop_tracking_tol > 0.0 && next_sample > plan.key_sample &&
+        (!result.collisions.empty() || result.max_tracking_error > stop_tracking_tol)) {
       result.stopped_at = d->time;
       break;
     }

@@ -53,6 +53,7 @@ struct JointPlan {
   Eigen::MatrixXd tool;              ///< (n x 3) planned gripper_grasping_frame position [m]
   std::vector<DemoEvent> events;     ///< grasp / release / detach, at sample indices
   std::vector<int> segment_end;      ///< last sample of each segment
+  int key_sample = -1;               ///< the task's key pose (stop_at_failure runs past it)
 };
 
 /// Empty-handed, the fingers are pre-shaped to the task object: its grip half-width plus this
@@ -123,9 +124,10 @@ class Executor {
   ExecutionResult run(const JointPlan& plan, const Eigen::Vector3d& target);
 
   /// Stop a run at its first unintended contact, or when the grasp site leaves the plan by more
-  /// than `tracking_tolerance` [m]: the episode has failed, and simulating the rest would only
-  /// cost time (goal_met is then false, collisions hold the first one). 0 (the default): run
-  /// every plan to its end. \throws furrow::Error if the tolerance is negative.
+  /// than `tracking_tolerance` [m], once the plan's key sample has been executed (its pose is
+  /// measured): the episode has failed, and simulating the rest would only cost time (goal_met
+  /// is then false, collisions hold the first one). 0 (the default): run every plan to its end.
+  /// \throws furrow::Error if the tolerance is negative.
   void stop_at_failure(double tracking_tolerance);
 
   /// Record a StateFrame every 1/fps of simulated time from t = 0 (and the last state) in
