@@ -326,7 +326,7 @@ RenderedEpisode render_results_row(const std::string& results_dir, long episode_
       break;
     }
   }
-  const sim::TaskSpec task = io::load_task_by_name(c[c_task]);
+  const sim::TaskSpec task = suite::suite_task(c[c_task], s);  // on the suite's grid
   const kinematics::Chain chain = io::load_tiago_chain();
   std::vector<sim::Demonstration> demos = io::record_task_demos(task, chain, seed);
   const sim::ModelPtr model = sim::load_model(task.scene);

@@ -35,7 +35,6 @@
 namespace furrow::suite {
 namespace {
 
-using detail::kGridSize;
 using Clock = std::chrono::steady_clock;
 
 std::string row(const Episode& e, const episode::EpisodeResult& r) {
@@ -137,9 +136,27 @@ SuiteSpec load_suite(const std::string& name_or_path) {
   const io::YamlReader r(path);
   const YAML::Node& root = r.root();
   r.check_keys(root, "", {"suite", "sessions", "tasks", "targets", "demo_seeds", "workspace_guard",
-                          "methods", "dbt_minutes_per_demo", "render"});
+                          "methods", "dbt_minutes_per_demo", "render", "grid"});
   SuiteSpec s;
   s.source = path;
+  if (root["grid"]) {
+    const YAML::Node g = root["grid"];
+    r.check_keys(g, "grid", {"rows", "columns", "extent"});
+    for (auto [key, field] : {std::pair{"rows", &s.grid.rows}, {"columns", &s.grid.columns}}) {
+      if (!g[key]) continue;
+      *field = r.integer(g[key], std::string("grid.") + key);
+      if (*field < 3 || *field > 101 || *field % 2 == 0) {
+        r.fail(g[key], std::string("grid.") + key, "expected an odd number 3..101 (the grid has a middle), got " + g[key].Scalar());
+      }
+    }
+    if (g["extent"]) {
+      s.grid.extent = r.number(g["extent"], "grid.extent");
+      if (!(s.grid.extent > 0.0 && s.grid.extent <= 4.0)) {
+        r.fail(g["extent"], "grid.extent", "expected a factor in (0, 4] of the task grid's span, got " + g["extent"].Scalar());
+      }
+    }
+  }
+  const int n_targets = s.n_targets();
   s.name = r.string(r.child(root, "", "suite"), "suite");
   const auto list = [&](const char* key) {
     const YAML::Node n = r.child(root, "", key);
@@ -160,7 +177,9 @@ SuiteSpec load_suite(const std::string& name_or_path) {
   if (root["targets"]) {
     for (const YAML::Node& n : list("targets")) {
       const int v = r.integer(n, "targets");
-      if (v < 0 || v >= kGridSize) r.fail(n, "targets", "expected a target id in 0..24, got " + n.Scalar());
+      if (v < 0 || v >= n_targets) {
+        r.fail(n, "targets", "expected a target id in 0.." + std::to_string(n_targets - 1) + ", got " + n.Scalar());
+      }
       s.targets.push_back(v);
     }
   }
@@ -174,8 +193,9 @@ SuiteSpec load_suite(const std::string& name_or_path) {
     m.method = r.string(r.child(methods[i], key, "method"), key + ".method");
     if (methods[i]["db_size"]) {
       m.db_size = r.integer(methods[i]["db_size"], key + ".db_size");
-      if (m.db_size < 1 || m.db_size > kGridSize) {
-        r.fail(methods[i]["db_size"], key + ".db_size", "expected 1..25 demonstrations, got " + methods[i]["db_size"].Scalar());
+      if (m.db_size < 1 || m.db_size > n_targets) {
+        r.fail(methods[i]["db_size"], key + ".db_size",
+               "expected 1.." + std::to_string(n_targets) + " demonstrations, got " + methods[i]["db_size"].Scalar());
       }
     }
     if (m.method == "conventional-db" && m.db_size == 0 &&
@@ -199,10 +219,47 @@ SuiteSpec load_suite(const std::string& name_or_path) {
   return s;
 }
 
+sim::TaskSpec on_grid(sim::TaskSpec task, const SuiteSpec& suite) {
+  const GridSpec& g = suite.grid;
+  if (g.rows == task.rows && g.columns == task.columns && g.extent == 1.0) return task;
+  const auto corner = [&](int id, int rows, int columns) {  // the corner of `id`, on another grid
+    const int r = id / task.columns == 0 ? 0 : rows - 1, c = id % task.columns == 0 ? 0 : columns - 1;
+    return r * columns + c;
+  };
+  for (int b : task.boundary_targets) {
+    if ((b / task.columns) % (task.rows - 1) != 0 || (b % task.columns) % (task.columns - 1) != 0) {
+      throw Error(task.source + ": boundary target " + std::to_string(b) + " is not a corner; a suite grid keeps corners");
+    }
+  }
+  const Eigen::Vector3d middle = task.grid_origin + 0.5 * (task.rows - 1) * task.row_step + 0.5 * (task.columns - 1) * task.column_step;
+  const Eigen::Vector3d row_step = task.row_step * g.extent * (task.rows - 1) / (g.rows - 1);
+  const Eigen::Vector3d column_step = task.column_step * g.extent * (task.columns - 1) / (g.columns - 1);
+  for (int& b : task.boundary_targets) b = corner(b, g.rows, g.columns);
+  task.grid_origin = middle - 0.5 * (g.rows - 1) * row_step - 0.5 * (g.columns - 1) * column_step;
+  task.row_step = row_step;
+  task.column_step = column_step;
+  task.rows = g.rows;
+  task.columns = g.columns;
+  task.middle_target = (g.rows / 2) * g.columns + g.columns / 2;
+  for (int id = 0; id < task.n_targets(); ++id) {
+    const Eigen::Vector3d p = task.target(id);
+    if (task.workspace.violation(p) > 0.0) {
+      throw Error(suite.source + ": key 'grid': target " + std::to_string(id) + " of " + task.name + " at (" +
+                  io::format_double(p.x()) + ", " + io::format_double(p.y()) + ", " + io::format_double(p.z()) +
+                  ") lies outside the task's workspace box (" + task.source + ")");
+    }
+  }
+  return task;
+}
+
+sim::TaskSpec suite_task(const std::string& name, const SuiteSpec& suite) {
+  return on_grid(io::load_task_by_name(name), suite);
+}
+
 std::vector<Episode> enumerate(const SuiteSpec& suite) {
   std::vector<int> targets = suite.targets;
   if (targets.empty()) {
-    for (int t = 0; t < kGridSize; ++t) targets.push_back(t);
+    for (int t = 0; t < suite.n_targets(); ++t) targets.push_back(t);
   }
   std::vector<Episode> out;
   for (int session : suite.sessions) {
@@ -212,7 +269,7 @@ std::vector<Episode> enumerate(const SuiteSpec& suite) {
           if (session == 3 && task != "harvesting") continue;  // the plant: harvesting only
           std::vector<episode::MethodSpec> specs;
           if (session == 1) {
-            for (int k = 1; k <= kGridSize; ++k) specs.push_back({"conventional-db", k, guard, 50});
+            for (int k = 1; k <= suite.n_targets(); ++k) specs.push_back({"conventional-db", k, guard, 50});
           } else {
             for (episode::MethodSpec m : suite.methods) {
               // session 2 derives conventional-db at M_i from session 1; session 3 skips it
@@ -373,12 +430,12 @@ std::string suite_text(const SuiteSpec& suite) {
 /// every episode, then record() the demonstrations, before the workers start.
 class Settings {
  public:
-  explicit Settings(const kinematics::Chain& chain) : chain_(chain) {}
+  Settings(const SuiteSpec& suite, const kinematics::Chain& chain) : suite_(suite), chain_(chain) {}
 
   void prepare(const Episode& e) {
     Setting& s = settings_[{e.task, e.session == 3}];
     if (!s.model) {
-      s.task = io::load_task_by_name(e.task);
+      s.task = suite_task(e.task, suite_);
       if (e.session == 3) s.task = episode::plant_task(s.task);
       s.model = sim::load_model(s.task.scene);
       if (e.session == 3) s.fruits = episode::plant_fruits(s.model, s.task.scene);
@@ -448,6 +505,7 @@ class Settings {
   };
   const Setting& at(const Episode& e) const { return settings_.at({e.task, e.session == 3}); }
 
+  const SuiteSpec& suite_;
   const kinematics::Chain& chain_;
   std::map<std::pair<std::string, bool>, Setting> settings_;  // (task, on the plant)
 };
@@ -469,7 +527,7 @@ std::string render_selected(const SuiteSpec& suite, const std::vector<detail::Ro
     chosen.push_back({r.session, r.task, episode::MethodSpec{r.method, r.db_size, r.guard, 50}, r.seed, r.target});
   }
   const kinematics::Chain chain = io::load_tiago_chain();
-  Settings settings(chain);
+  Settings settings(suite, chain);
   for (const Episode& e : chosen) settings.prepare(e);
   settings.record(jobs);
   std::vector<render::RenderedEpisode> rendered(chosen.size());
@@ -514,18 +572,11 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
   if (o.shards < 1 || o.shard < 1 || o.shard > o.shards) {
     throw Error("--shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards) + ": expected I/N with 1 <= I <= N");
   }
-  std::error_code ec;
-  std::filesystem::create_directories(o.out, ec);
-  if (ec) throw Error(o.out + ": cannot create the output folder (" + ec.message() + ")");
-  const OutputLock output_lock(o.out);
   const std::string journal_path = o.out + "/journal.csv";
   if (!o.resume && std::filesystem::exists(journal_path)) {
     throw Error(journal_path + ": a journal is already there; use --resume to go on, or another --out");
   }
   std::map<long, std::string> done = read_journal(journal_path);
-  repair_journal(journal_path, done);
-  io::write_file_atomically(o.out + "/suite.yaml", suite_text(suite));
-
   const std::vector<Episode> episodes = enumerate(suite);
   std::vector<long> todo;
   const long n = static_cast<long>(episodes.size());
@@ -533,11 +584,21 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
     if (!done.count(i)) todo.push_back(i);
   }
 
+  // shared, read-only, ready before anything is written: a task, grid or demonstration that
+  // cannot be is bad input, and leaves no output
   const kinematics::Chain chain = io::load_tiago_chain();
-  Settings settings(chain);
+  Settings settings(suite, chain);
   for (long i : todo) settings.prepare(episodes[static_cast<size_t>(i)]);
   const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   settings.record(jobs);
+
+  std::error_code ec;
+  std::filesystem::create_directories(o.out, ec);
+  if (ec) throw Error(o.out + ": cannot create the output folder (" + ec.message() + ")");
+  const OutputLock output_lock(o.out);
+  done = read_journal(journal_path);  // as the lock found it
+  repair_journal(journal_path, done);
+  io::write_file_atomically(o.out + "/suite.yaml", suite_text(suite));
 
   FILE* journal = std::fopen(journal_path.c_str(), "ab");
   if (!journal) throw Error(journal_path + ": cannot append (" + std::strerror(errno) + ")");

@@ -112,23 +112,24 @@ std::string report_markdown(const SuiteSpec& suite, const json& summary, const s
       const auto it = kPaperMi.find(task);
       const int m = by_guard.value(guard ? "guard" : "no_guard", by_guard.begin()->get<int>());
       md << "| " << task << " | " << (it == kPaperMi.end() ? "-" : std::to_string(it->second)) << " | " << m
-         << (m == kGridSize ? " (never above 90 %)" : "") << " |\n";
+         << (m == suite.n_targets() ? " (never above 90 %)" : "") << " |\n";
       paper_total += it == kPaperMi.end() ? 0 : it->second;
       furrow_total += m;
     }
     md << "| total | " << paper_total << " | " << furrow_total << " |\n";
-    // why: at k = 25 every target is planned from its own demonstration
+    // why: with every target in the database, each is planned from its own demonstration
     const json& s1 = summary.at("sessions").value("1", json::object());
+    const std::string all = std::to_string(suite.n_targets());
     std::string why;
     for (const auto& [task, ms] : s1.items()) {
-      const std::string label = "conventional-db/25" + std::string(guard ? "+guard" : "");
+      const std::string label = "conventional-db/" + all + std::string(guard ? "+guard" : "");
       if (!ms.contains(label) || number(ms.at(label), "sr") > 90.0) continue;
-      why += "- **" + task + "**: at k = 25 SR is " + fmt("%.0f", number(ms.at(label), "sr")) + " %; failures: " +
+      why += "- **" + task + "**: at k = " + all + " SR is " + fmt("%.0f", number(ms.at(label), "sr")) + " %; failures: " +
              failure_list(ms.at(label).value("failures", json::object())) + "\n";
     }
     if (!why.empty()) {
-      md << "\nWhere furrow needs more demonstrations than the paper, or never reaches 90 %: with k = 25 every "
-            "target is planned from its own demonstration (from the previous segment's planned end to the "
+      md << "\nWhere furrow needs more demonstrations than the paper, or never reaches 90 %: with k = " << all
+         << " every target is planned from its own demonstration (from the previous segment's planned end to the "
             "segment's nominal end), so what fails there is the execution of the demonstrated motion itself on "
             "furrow's robot: its arm grazing the head, the torso or the scene by more than 0.1 mm, a tracking "
             "lag, or a missed goal. The paper's SR counted only its workspace rule.\n\n" << why;
@@ -259,7 +260,7 @@ std::string fig8_script(const SuiteSpec& suite, const json& s1, bool guard) {
   std::vector<std::string> tasks;
   for (const auto& [task, ms] : s1.items()) {
     tasks.push_back(task);
-    for (int k = 1; k <= kGridSize; ++k) {
+    for (int k = 1; k <= suite.n_targets(); ++k) {
       const std::string label = "conventional-db/" + std::to_string(k) + (guard ? "+guard" : "");
       if (!ms.contains(label)) continue;
       const json& g = ms.at(label);
@@ -270,8 +271,9 @@ std::string fig8_script(const SuiteSpec& suite, const json& s1, bool guard) {
   s << "$d << EOD\n" << d.str() << "EOD\n"
     << "set terminal pngcairo size 1100,800 font 'sans,11'\nset output out\nset datafile missing 'nan'\n"
     << "set multiplot layout 2,1 title " << gp("Session 1 (suite " + suite.name + "): conventional-db with k demonstrations") << "\n"
-    << "set grid\nset xrange [0.5:25.5]\nset xtics 1\nset key outside right\n"
-    << "set ylabel 'SR [%]'\nset yrange [0:105]\nset arrow 1 from 0.5,90 to 25.5,90 nohead dt 2 lc rgb 'black'\n"
+    << "set grid\nset xrange [0.5:" << suite.n_targets() + 0.5 << "]\nset xtics " << (suite.n_targets() > 30 ? 5 : 1)
+    << "\nset key outside right\nset ylabel 'SR [%]'\nset yrange [0:105]\nset arrow 1 from 0.5,90 to "
+    << suite.n_targets() + 0.5 << ",90 nohead dt 2 lc rgb 'black'\n"
     << "plot ";
   for (size_t i = 0; i < tasks.size(); ++i) {
     s << (i ? ", " : "") << "$d index " << i << " using 1:2 with linespoints lw 2 pt 7 lc rgb '" << kColours[i % 8]
@@ -474,14 +476,14 @@ std::vector<std::string> write_plots(const SuiteSpec& suite, const Results& resu
   if (!sessions.contains("2")) return written;
   draw("plots/fig9_indices.png", fig9_script(suite, summary, guard));
   for (const std::string& name : suite.tasks) {
-    const sim::TaskSpec task = io::load_task_by_name(name);
+    const sim::TaskSpec task = suite_task(name, suite);
     draw("plots/fig10_npe_" + name + ".png", fig10_script(suite, task, results.rows, guard));
   }
 
   // Fig. 11: plan every session-2 method at the far target (planning only: no simulation)
   const std::string name = std::find(suite.tasks.begin(), suite.tasks.end(), "seeding") != suite.tasks.end()
                                ? "seeding" : suite.tasks.front();
-  const sim::TaskSpec task = io::load_task_by_name(name);
+  const sim::TaskSpec task = suite_task(name, suite);
   // the grid corner farthest from the middle demonstration, of those proposed-2 was not shown
   const auto from_middle = [&](int id) { return (task.target(id) - task.target(task.middle_target)).norm(); };
   int far = -1;

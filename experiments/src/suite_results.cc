@@ -38,8 +38,9 @@ int demos_recorded(const Row& r) {
   return 1;
 }
 
-/// M_i per (task, seed, guard): the smallest session-1 database with SR > 90 % (25 if none).
-std::map<std::tuple<std::string, std::uint64_t, bool>, int> m_i_of(const std::vector<Row>& rows) {
+/// M_i per (task, seed, guard): the smallest session-1 database with SR > 90 % (every target
+/// if none).
+std::map<std::tuple<std::string, std::uint64_t, bool>, int> m_i_of(const std::vector<Row>& rows, int n_targets) {
   std::map<std::tuple<std::string, std::uint64_t, bool>, std::map<int, std::pair<int, int>>> by_k;
   for (const Row& r : rows) {
     if (r.session != 1) continue;
@@ -49,7 +50,7 @@ std::map<std::tuple<std::string, std::uint64_t, bool>, int> m_i_of(const std::ve
   }
   std::map<std::tuple<std::string, std::uint64_t, bool>, int> m_i;
   for (const auto& [key, ks] : by_k) {
-    int m = kGridSize;
+    int m = n_targets;
     for (const auto& [k, n_ok] : ks) {
       if (100.0 * n_ok.second / n_ok.first > kSessionOneSr) {
         m = k;
@@ -137,7 +138,7 @@ Results summarize(const SuiteSpec& suite, const std::map<long, std::string>& jou
   summary["episodes_run"] = rows.size();
 
   // M_i from session 1; session 2's conventional-db rows are session 1's at k = M_i
-  const auto m_i = m_i_of(rows);
+  const auto m_i = m_i_of(rows, suite.n_targets());
   for (const auto& [key, m] : m_i) summary["M_i"][std::get<0>(key)][std::get<2>(key) ? "guard" : "no_guard"] = m;
   if (std::find(suite.sessions.begin(), suite.sessions.end(), 2) != suite.sessions.end()) {
     std::vector<Row> derived;

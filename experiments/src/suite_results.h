@@ -13,8 +13,6 @@
 
 namespace furrow::suite::detail {
 
-constexpr int kGridSize = 25;  // the paper's 5 x 5 targets, session 1's k = 1..25
-
 /// A parsed row of episodes.csv (the fields the summary and the plots need).
 struct Row {
   std::string text;  ///< the row as written

@@ -227,6 +227,57 @@ TEST(Suite, ReportRewritesTheResultsOfAFinishedRunAndRefusesAnUnfinishedOne) {
   EXPECT_NE(refused.output.find("holds 3 of the suite's 6 episodes"), std::string::npos) << refused.output;
 }
 
+void expect_bad_suite(const std::string& yaml, const std::string& fragment);  // below
+
+TEST(Suite, AGridOfItsOwnKeepsTheTaskGridsCornersAndMiddle) {
+  const ScratchDir dir;
+  const std::string suite = dir.write("grid7.yaml", R"(suite: grid7
+sessions: [1, 2]
+tasks: [irrigation]
+targets: [0, 24, 48]
+grid: {rows: 7, columns: 7}
+demo_seeds: [1]
+workspace_guard: [false]
+methods:
+  - {method: conventional-db}
+  - {method: proposed-2}
+)");
+  const auto r = run_furrow("run " + suite + " --render none --out " + dir.file("out"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // irrigation's 5 x 5 grid (models/tasks/irrigation.yaml): x 0.44 .. 0.68, y -0.42 .. -0.18;
+  // a 7 x 7 grid of the same extent has its corners there and its middle (24) at the centre
+  constexpr double kTol = 1e-12;
+  const double expected[3][2] = {{0.44, -0.42}, {0.56, -0.30}, {0.68, -0.18}};
+  const std::string csv = read_file(dir.file("out/episodes.csv"));
+  const std::vector<std::string> lines = io::split(csv.substr(0, csv.size() - 1), '\n');
+  long session_one = 0;
+  for (size_t i = 1; i < lines.size(); ++i) {
+    const std::vector<std::string> c = io::split(lines[i], ',');
+    if (c[0] == "1") ++session_one;
+    if (c[0] != "2" || c[2] != "proposed-2") continue;
+    const int which = std::stoi(c[6]) / 24;
+    EXPECT_NEAR(std::stod(c[7]), expected[which][0], kTol) << lines[i];
+    EXPECT_NEAR(std::stod(c[8]), expected[which][1], kTol) << lines[i];
+  }
+  EXPECT_EQ(session_one, 49 * 3) << "session 1 runs k = 1..49 at each target";
+  expect_bad_suite(R"(suite: g
+sessions: [2]
+tasks: [seeding]
+grid: {rows: 6}
+demo_seeds: [1]
+workspace_guard: [false]
+methods: [{method: proposed-2}]
+)", "key 'grid.rows': expected an odd number 3..101 (the grid has a middle), got 6");
+  expect_bad_suite(R"(suite: g
+sessions: [2]
+tasks: [seeding]
+grid: {extent: 3}
+demo_seeds: [1]
+workspace_guard: [false]
+methods: [{method: proposed-2}]
+)", "lies outside the task's workspace box");
+}
+
 void expect_bad_suite(const std::string& yaml, const std::string& fragment) {
   const ScratchDir dir;
   const std::string suite = dir.write("bad.yaml", yaml);

@@ -45,6 +45,14 @@
 
 namespace furrow::suite {
 
+/// A suite's own target grid, replacing every task's 5 x 5 one: `rows` x `columns` targets (odd
+/// numbers, so that there is a middle target) spanning `extent` times the task grid's span about
+/// its middle. proposed-2's boundary targets stay the same corners.
+struct GridSpec {
+  int rows = 5, columns = 5;
+  double extent = 1.0;
+};
+
 struct SuiteSpec {
   std::string name;
   std::string source;                    ///< the YAML file
@@ -56,7 +64,16 @@ struct SuiteSpec {
   std::vector<episode::MethodSpec> methods;
   double dbt_minutes_per_demo = 5.0;     ///< DBT's recording time per demonstration [min]
   std::string render = "none";           ///< none | failures | sample | all (issue 7)
+  GridSpec grid;                         ///< the paper's 5 x 5 unless the suite says otherwise
+  int n_targets() const { return grid.rows * grid.columns; }  ///< session 1's largest database
 };
+
+/// `task` (loaded from its YAML) on the suite's grid (GridSpec). \throws furrow::Error when a
+/// target falls outside the task's workspace box.
+sim::TaskSpec on_grid(sim::TaskSpec task, const SuiteSpec& suite);
+
+/// The task `name` as the suite runs it: its YAML on the suite's grid.
+sim::TaskSpec suite_task(const std::string& name, const SuiteSpec& suite);
 
 /// A suite by name (models/suites/<name>.yaml) or path. Unknown keys, a missing task, an empty
 /// target list, a session other than 1-3 or a database size past the grid are errors naming the
