@@ -370,6 +370,13 @@ struct EpisodeRunner::Impl {
     r.workspace_guard = spec.workspace_guard;
     r.target_id = target_id;
     r.target = target;
+    if (!target.allFinite()) {
+      r.reason = "workspace";
+      r.detail = "the target (" + num(target.x()) + ", " + num(target.y()) + ", " + num(target.z()) +
+                 ") is not a finite position: nothing to plan";
+      r.total_ms = ms_since(t0);
+      return r;
+    }
     r.plan = plan(spec, r.target, {}, {});
     r.plan_ms = ms_since(t0);
     const TaskPlan& p = r.plan;

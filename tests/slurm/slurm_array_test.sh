@@ -263,8 +263,9 @@ for i in $(seq 1 "$shards"); do
   [ -f "$d/episodes.csv" ] && fail "$d/episodes.csv: a single shard wrote the suite's final file"
   n=$(wc -l < "$d/journal.csv")
   [ "$n" -gt 0 ] || fail "$d/journal.csv: shard $i ran nothing"
-  # every index in shard i's journal is i-1 modulo the shard count
-  bad=$(cut -d, -f1 "$d/journal.csv" | awk -v i="$i" -v n="$shards" '($1 % n) != (i - 1)' | head -n 1)
+  # shard i of N holds the i-th contiguous block of the suite's episodes: [E(i-1)/N, E i/N)
+  bad=$(cut -d, -f1 "$d/journal.csv" | awk -v i="$i" -v n="$shards" -v e="$(wc -l < "$tmp/plain/journal.csv")" \
+    '$1 < int(e * (i - 1) / n) || $1 >= int(e * i / n)' | head -n 1)
   [ -z "$bad" ] || fail "$d/journal.csv holds episode $bad, which is not shard $i's"
   total=$((total + n))
   ls "$tmp/work"/furrow-shard-"${array_id}"_"$i".log > /dev/null 2>&1 || fail "no Slurm log for task $i in $tmp/work"
