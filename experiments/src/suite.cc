@@ -645,26 +645,31 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
   std::vector<std::thread> threads;
   for (int t = 0; t < jobs; ++t) threads.emplace_back(worker);
   for (std::thread& t : threads) t.join();
-  std::signal(SIGINT, previous_handler);
   std::fclose(journal);
   if (timings) std::fclose(timings);
-  if (!failure.empty()) throw Error(failure);
+  if (!failure.empty()) {
+    std::signal(SIGINT, previous_handler);
+    throw Error(failure);
+  }
   stats.interrupted = g_interrupted;
 
   done = read_journal(journal_path);
   stats.complete = done.size() == episodes.size();
-  stats.wall_s = std::chrono::duration<double>(Clock::now() - started).count();
   std::string gl = "none: this run renders nothing";
   if (stats.complete) {
     const bool rendering = o.render != "none" && !stats.interrupted;
     const detail::Results results = write_results(suite, done, o.out, rendering ? o.renders_dir : "");
-    if (rendering) {
+    stats.wall_s = std::chrono::duration<double>(Clock::now() - started).count();
+    if (rendering) {  // Ctrl-C here stops the renders; the results are written
       const Clock::time_point t0 = Clock::now();
       const std::string used = render_selected(suite, results.rows, o, jobs);
       stats.render_s = std::chrono::duration<double>(Clock::now() - t0).count();
       if (!used.empty()) gl = used;
     }
+  } else {
+    stats.wall_s = std::chrono::duration<double>(Clock::now() - started).count();
   }
+  std::signal(SIGINT, previous_handler);
   write_manifest(suite, o, stats, gl);
   return stats;
 }
