@@ -129,6 +129,7 @@ std::set<long> check_whole_journal(const std::string& journal, long commas) {
 /// No temporary file of an atomic write is left behind, and every final file there (plots
 /// included: gnuplot's PNGs are deterministic) is whole: the same bytes as the reference's.
 void expect_no_partial_final_files(const std::string& dir, const std::string& reference) {
+  if (!fs::exists(dir)) return;  // killed during start-up, before the run writes anything
   for (const auto& entry : fs::recursive_directory_iterator(dir)) {
     EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos)
         << "a temporary file was left: " << entry.path();
