@@ -545,6 +545,7 @@ std::string render_selected(const SuiteSpec& suite, const std::vector<detail::Ro
                                            settings.truth(e), "", render::episode_dir(o.renders_dir, task_dir, e.spec,
                                                                                       e.target, e.seed),
                                            o.render_settings);
+      if (e.session == 3) rendered[j].task = "harvesting on the plant (session 3)";  // its own group in index.md
       std::lock_guard<std::mutex> guard(mutex);
       if (rendered[j].no_gl() && !no_gl.exchange(true)) {
         std::fprintf(stderr, "furrow: warning: %s; rendering nothing more (as --render none)\n",
