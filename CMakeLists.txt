@@ -29,8 +29,10 @@ if(FURROW_SANITIZE OR FURROW_BUILD_FUZZERS)
   add_link_options(-fsanitize=address,undefined)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # GCC's -Wmaybe-uninitialized gives false positives under -fsanitize (GCC manual, in Eigen's
-    # LLT here); the sanitizers and FURROW_INIT_WITH_NAN look for real uninitialised reads
-    add_compile_options(-Wno-maybe-uninitialized)
+    # LLT here); the sanitizers and FURROW_INIT_WITH_NAN look for real uninitialised reads. And
+    # -Wmismatched-new-delete misreads the allocation tests' replacement operator new/delete
+    # (malloc/free, a matching pair) once -fsanitize changes the inlining.
+    add_compile_options(-Wno-maybe-uninitialized -Wno-mismatched-new-delete)
   endif()
 endif()
 
