@@ -540,12 +540,13 @@ std::string render_selected(const SuiteSpec& suite, const std::vector<detail::Ro
     for (size_t j = next++; j < chosen.size() && !g_interrupted && !no_gl; j = next++) {
       const Episode& e = chosen[j];
       const auto runner = settings.runner(e, false);
-      const std::string task_dir = e.session == 3 ? "harvesting_plant" : e.task;
+      // session 3's episodes: their own folder and their own group in index.md
+      const std::string group = e.session == 3 ? "harvesting_plant" : e.task;
       rendered[j] = render::render_episode(*runner, settings.task(e), settings.model(e), e.spec, e.target,
-                                           settings.truth(e), "", render::episode_dir(o.renders_dir, task_dir, e.spec,
-                                                                                      e.target, e.seed),
+                                           settings.truth(e), "",
+                                           render::episode_dir(o.renders_dir, group, e.spec, e.target, e.seed),
                                            o.render_settings);
-      if (e.session == 3) rendered[j].task = "harvesting on the plant (session 3)";  // its own group in index.md
+      rendered[j].task = group;
       std::lock_guard<std::mutex> guard(mutex);
       if (rendered[j].no_gl() && !no_gl.exchange(true)) {
         std::fprintf(stderr, "furrow: warning: %s; rendering nothing more (as --render none)\n",
