@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "furrow/experiments/cli.h"
+#include "furrow/experiments/csv.h"
 #include "furrow/planner/error.h"
 #include "furrow/sim/render.h"
 
@@ -17,9 +18,9 @@ struct SceneOptions {
 }  // namespace
 
 std::string resolve_scene(const std::string& scene) {
-  if (std::filesystem::exists(scene)) return scene;
+  if (io::path_exists(scene)) return scene;
   const std::string named = std::string(FURROW_MODEL_DIR) + "/scenes/" + scene + ".xml";
-  if (std::filesystem::exists(named)) return named;
+  if (io::path_exists(named)) return named;
   throw Error("scene '" + scene + "': no such file, and no models/scenes/" + scene +
               ".xml (digging, seeding, irrigation, harvesting, harvesting_plant)");
 }

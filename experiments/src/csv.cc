@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -134,6 +135,11 @@ Trajectory read_trajectory_csv(const std::string& path) {
     }
   }
   return traj;
+}
+
+bool path_exists(const std::string& path) {
+  std::error_code ec;
+  return std::filesystem::exists(path, ec) && !ec;
 }
 
 void write_file_atomically(const std::string& path, const std::string& text) {

@@ -127,9 +127,9 @@ std::string csv_header() {
 
 SuiteSpec load_suite(const std::string& name_or_path) {
   std::string path = name_or_path;
-  if (!std::filesystem::exists(path)) {
+  if (!io::path_exists(path)) {
     path = std::string(FURROW_MODEL_DIR) + "/suites/" + name_or_path + ".yaml";
-    if (!std::filesystem::exists(path)) {
+    if (!io::path_exists(path)) {
       throw Error("suite '" + name_or_path + "': no such file and no models/suites/" + name_or_path + ".yaml");
     }
   }
@@ -575,7 +575,7 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
     throw Error("--shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards) + ": expected I/N with 1 <= I <= N");
   }
   const std::string journal_path = o.out + "/journal.csv";
-  if (!o.resume && std::filesystem::exists(journal_path)) {
+  if (!o.resume && io::path_exists(journal_path)) {
     throw Error(journal_path + ": a journal is already there; use --resume to go on, or another --out");
   }
   std::map<long, std::string> done = read_journal(journal_path);

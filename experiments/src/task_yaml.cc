@@ -106,7 +106,7 @@ sim::TaskSpec load_task(const std::string& path) {
   t.name = r.string(r.child(root, "", "task"), "task");
   t.scene = r.string(r.child(root, "", "scene"), "scene");
   const std::string scene_path = std::string(FURROW_MODEL_DIR) + "/" + t.scene;
-  if (!std::filesystem::exists(scene_path)) {
+  if (!io::path_exists(scene_path)) {
     r.fail(root["scene"], "scene", "no such file '" + scene_path + "'");
   }
   t.scene = scene_path;
@@ -216,9 +216,9 @@ sim::TaskSpec load_task(const std::string& path) {
 }
 
 sim::TaskSpec load_task_by_name(const std::string& name_or_path) {
-  if (std::filesystem::exists(name_or_path)) return load_task(name_or_path);
+  if (io::path_exists(name_or_path)) return load_task(name_or_path);
   const std::string named = std::string(FURROW_MODEL_DIR) + "/tasks/" + name_or_path + ".yaml";
-  if (std::filesystem::exists(named)) return load_task(named);
+  if (io::path_exists(named)) return load_task(named);
   std::string list;
   for (const std::string& n : task_names()) list += (list.empty() ? "" : ", ") + n;
   throw Error("task '" + name_or_path + "': no such file and no models/tasks/" + name_or_path +

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "furrow/experiments/csv.h"
 #include "furrow/planner/error.h"
 
 namespace furrow::io {
@@ -18,7 +19,7 @@ std::string show(const YAML::Node& node) {
 }  // namespace
 
 YamlReader::YamlReader(const std::string& path) : path_(path) {
-  if (!std::filesystem::exists(path)) throw Error(path + ": cannot open file (no such file)");
+  if (!io::path_exists(path)) throw Error(path + ": cannot open file (no such file)");
   try {
     root_ = YAML::LoadFile(path);
   } catch (const YAML::ParserException& e) {

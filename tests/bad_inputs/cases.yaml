@@ -142,6 +142,11 @@ cases:
   input: task/missing_scene_file.yaml
   args: demos --task {in}/task/missing_scene_file.yaml --out {out}/demos
   expect: ["missing_scene_file.yaml:3", "key 'scene'", "scenes/weeding.xml"]
+- name: task_scene_name_too_long
+  kind: task
+  input: task/scene_name_too_long.yaml
+  args: demos --task {in}/task/scene_name_too_long.yaml --out {out}/demos
+  expect: ["scene_name_too_long.yaml:4", "key 'scene'", "no such file", "aaaa.xml"]
 - name: task_rows_not_an_integer
   kind: task
   input: task/rows_not_integer.yaml

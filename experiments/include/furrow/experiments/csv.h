@@ -30,6 +30,10 @@ void write_trajectory_csv(const std::string& path, const Trajectory& trajectory)
 /// Throws furrow::Error naming the path when the folder is missing or not writable.
 void write_file_atomically(const std::string& path, const std::string& text);
 
+/// Whether `path` names an existing file or folder; false, never an exception, for a path the
+/// system cannot even look up (a name too long, a component that is a file).
+bool path_exists(const std::string& path);
+
 /// The pieces of `s` between the separators `sep` (a trailing separator adds no empty piece).
 std::vector<std::string> split(const std::string& s, char sep);
 
