@@ -7,7 +7,6 @@
 #include <memory>
 #include <map>
 #include <mutex>
-#include <future>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <tuple>
@@ -17,6 +16,7 @@
 #include "furrow/planner/generalize.h"
 #include "furrow/planner/metrics.h"
 #include "furrow/planner/quaternion.h"
+#include "shared_memo.h"
 
 namespace furrow::episode {
 namespace {
@@ -159,62 +159,40 @@ struct Outcome {
   sim::ExecutionResult execution;
 };
 
-/// FNV-1a, 64 bits, from `seed`.
-std::uint64_t fnv1a(const std::string& bytes, std::uint64_t seed) {
-  std::uint64_t h = seed;
-  for (unsigned char c : bytes) h = (h ^ c) * 0x100000001b3ULL;
-  return h;
-}
-
 }  // namespace
 
-/// Outcomes by plan: a 128-bit digest of the plan's bytes (two independent 64-bit hashes) ->
-/// the outcome, computed once. A runner that finds a plan in flight on another thread waits.
-class OutcomeCache {
+/// Rollouts kept in memory [bytes of samples]: the paper suite's largest task has 34 MB of
+/// distinct rollouts, so a task's rollouts stay while its episodes run.
+constexpr std::size_t kRolloutCacheBytes = std::size_t{48} << 20;
+
+using RolloutMemo = SharedMemo<Trajectory>;
+
+/// What the runners of one task, scene and demonstration set share: the outcome of each
+/// distinct plan, and (maybe with other tasks) the rollouts of recent distinct DMPs.
+class EpisodeCache {
  public:
-  using Key = std::pair<std::uint64_t, std::uint64_t>;
-
-  static Key digest(const std::string& bytes) {
-    return {std::hash<std::string>{}(bytes), fnv1a(bytes, 0xcbf29ce484222325ULL)};
-  }
-
-  /// The outcome of `key`, from `compute` unless a thread has computed or is computing it.
-  template <class F>
-  Outcome get(const Key& key, F compute) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    const auto it = outcomes_.find(key);
-    if (it != outcomes_.end()) {
-      const std::shared_future<Outcome> f = it->second;
-      lock.unlock();
-      return f.get();
-    }
-    std::promise<Outcome> promise;
-    outcomes_.emplace(key, promise.get_future().share());
-    lock.unlock();
-    try {
-      Outcome o = compute();
-      Outcome stored = o;
-      stored.execution = sim::ExecutionResult{};  // keep the cache small: no traces
-      stored.ik_ms = stored.sim_ms = 0.0;         // a cache hit spends no IK or simulation time
-      promise.set_value(std::move(stored));
-      return o;
-    } catch (...) {
-      promise.set_exception(std::current_exception());
-      throw;
-    }
-  }
-
- private:
-  std::mutex mutex_;
-  std::map<Key, std::shared_future<Outcome>> outcomes_;
+  explicit EpisodeCache(std::shared_ptr<RolloutMemo> r) : rollouts(std::move(r)) {}
+  SharedMemo<Outcome> outcomes;
+  const std::shared_ptr<RolloutMemo> rollouts;
 };
 
-std::shared_ptr<OutcomeCache> make_outcome_cache() { return std::make_shared<OutcomeCache>(); }
+std::shared_ptr<EpisodeCache> make_episode_cache(const std::shared_ptr<EpisodeCache>& share_rollouts_with) {
+  return std::make_shared<EpisodeCache>(
+      share_rollouts_with ? share_rollouts_with->rollouts
+                          : std::make_shared<RolloutMemo>(kRolloutCacheBytes, [](const Trajectory& t) {
+                              return sizeof(double) * static_cast<std::size_t>(t.t.size() + t.values.size());
+                            }));
+}
 
 struct EpisodeRunner::Impl {
-  Impl(const sim::TaskSpec& t, const kinematics::Chain& c, std::vector<sim::Demonstration> d,
-       const sim::ModelPtr& model)
-      : task(t), chain(c), demos(std::move(d)), executor(t, model), ik(c, "gripper_grasping_frame") {
+  static const std::vector<sim::Demonstration>& non_null(const Demonstrations& d) {
+    if (!d) throw Error("EpisodeRunner: no demonstrations (a null pointer)");
+    return *d;
+  }
+
+  Impl(const sim::TaskSpec& t, const kinematics::Chain& c, Demonstrations d, const sim::ModelPtr& model)
+      : task(t), chain(c), shared_demos(std::move(d)), demos(non_null(shared_demos)), executor(t, model),
+        ik(c, "gripper_grasping_frame") {
     executor.stop_at_failure(kTrackingTol);  // a collision or a tracking failure ends the run
     for (size_t i = 0; i < demos.size(); ++i) {
       if (demos[i].target_id != static_cast<int>(i)) {
@@ -247,8 +225,8 @@ struct EpisodeRunner::Impl {
   /// The segment DMPs of demo `id` fitted with `f` (cached). Throws DegenerateDofError.
   const std::vector<dmp::DmpParams>& fitted(int id, dmp::Formulation f, int n_kernels) {
     const auto key = std::make_tuple(id, f, n_kernels);
-    const auto it = cache.find(key);
-    if (it != cache.end()) return it->second;
+    const auto it = fits.find(key);
+    if (it != fits.end()) return it->second;
     dmp::DmpConfig config;
     config.formulation = f;
     config.n_basis = n_kernels;
@@ -263,11 +241,18 @@ struct EpisodeRunner::Impl {
                                       e.dof());
       }
     }
-    return cache.emplace(key, std::move(segments)).first->second;
+    return fits.emplace(key, std::move(segments)).first->second;
   }
 
   Eigen::Vector3d nominal_end(const sim::SegmentSpec& seg, const Eigen::Vector3d& target) const {
     return sim::nominal_pose(task, seg.end, target, home).translation();
+  }
+
+  /// The rollout of `dmp` over its duration at step `dt`, from the shared cache when there is one.
+  Trajectory rollout(const dmp::DmpParams& dmp, double dt) const {
+    if (!cache) return dmp::rollout(dmp, dt, dmp.tau);
+    const std::string key = dmp::to_bytes(dmp) + std::string(reinterpret_cast<const char*>(&dt), sizeof dt);
+    return *cache->rollouts->get(key, [&] { return dmp::rollout(dmp, dt, dmp.tau); }, [](const Trajectory& t) { return t; });
   }
 
   TaskPlan plan(const MethodSpec& spec, const Eigen::Vector3d& target,
@@ -308,7 +293,7 @@ struct EpisodeRunner::Impl {
         if (seen_warnings.insert(text).second) out.warnings.push_back(text);
       }
       out.extrapolated = out.extrapolated || g.extrapolated;
-      const Trajectory traj = dmp::rollout(g.dmp, dt, g.dmp.tau);
+      const Trajectory traj = rollout(g.dmp, dt);
       const int base = rows.empty() ? 0 : static_cast<int>(rows.size()) - 1;
       for (int k = rows.empty() ? 0 : 1; k < traj.n_samples(); ++k) rows.push_back(traj.values.row(k));
       const int n = traj.n_samples() - 1;
@@ -357,11 +342,12 @@ struct EpisodeRunner::Impl {
       throw Error(task.source + ": target id " + std::to_string(target_id) + " outside 0.." +
                   std::to_string(task.n_targets() - 1));
     }
-    return run_at(spec, task.target(target_id), target_id, demos[std::size_t(target_id)]);
+    return *run_at(spec, task.target(target_id), target_id, demos[std::size_t(target_id)], true);
   }
 
-  EpisodeResult run_at(const MethodSpec& spec, const Eigen::Vector3d& target, int target_id,
-                       const sim::Demonstration& truth) {
+  /// Nothing when `wait` is false and another runner is executing the same plan right now.
+  std::optional<EpisodeResult> run_at(const MethodSpec& spec, const Eigen::Vector3d& target, int target_id,
+                                      const sim::Demonstration& truth, bool wait) {
     const Clock::time_point t0 = Clock::now();
     EpisodeResult r;
     r.task = task.name;
@@ -399,9 +385,17 @@ struct EpisodeRunner::Impl {
 
     // what follows depends on the plan alone: an identical plan (bytes) gives the same outcome
     // (an episode that records frames is always executed)
-    const Outcome o = outcomes && frame_fps == 0.0
-                          ? outcomes->get(OutcomeCache::digest(plan_key(p, r.target)), [&] { return execute(p, r.target); })
-                          : execute(p, r.target);
+    const auto without_trace = [](Outcome o) {
+      o.execution = sim::ExecutionResult{};  // keep the cache small
+      o.ik_ms = o.sim_ms = 0.0;              // a cache hit spends no IK or simulation time
+      return o;
+    };
+    const std::optional<Outcome> cached =
+        cache && frame_fps == 0.0
+            ? cache->outcomes.get(plan_key(p, r.target), [&] { return execute(p, r.target); }, without_trace, wait)
+            : execute(p, r.target);
+    if (!cached) return std::nullopt;
+    const Outcome& o = *cached;
     r.ik_ms = o.ik_ms;
     r.sim_ms = o.sim_ms;
     r.max_tracking_error = o.max_tracking_error;
@@ -519,18 +513,23 @@ struct EpisodeRunner::Impl {
 
   const sim::TaskSpec task;
   const kinematics::Chain chain;
-  const std::vector<sim::Demonstration> demos;
+  const Demonstrations shared_demos;
+  const std::vector<sim::Demonstration>& demos;  ///< *shared_demos
   sim::Executor executor;
   kinematics::IkSolver ik;
   kinematics::IkOptions strict, loose;
   Eigen::Isometry3d home;
-  std::map<std::tuple<int, dmp::Formulation, int>, std::vector<dmp::DmpParams>> cache;
-  std::shared_ptr<OutcomeCache> outcomes;  ///< null: every plan is executed
+  std::map<std::tuple<int, dmp::Formulation, int>, std::vector<dmp::DmpParams>> fits;  ///< by (demo, formulation, kernels)
+  std::shared_ptr<EpisodeCache> cache;  ///< null: every plan is rolled out and executed
   double frame_fps = 0.0;
 };
 
 EpisodeRunner::EpisodeRunner(const sim::TaskSpec& task, const kinematics::Chain& chain,
                              std::vector<sim::Demonstration> demos, const sim::ModelPtr& model)
+    : EpisodeRunner(task, chain, std::make_shared<const std::vector<sim::Demonstration>>(std::move(demos)), model) {}
+
+EpisodeRunner::EpisodeRunner(const sim::TaskSpec& task, const kinematics::Chain& chain, Demonstrations demos,
+                             const sim::ModelPtr& model)
     : impl_(std::make_unique<Impl>(task, chain, std::move(demos), model)) {}
 
 EpisodeRunner::~EpisodeRunner() = default;
@@ -545,10 +544,15 @@ EpisodeResult EpisodeRunner::run(const MethodSpec& spec, int target_id) { return
 
 EpisodeResult EpisodeRunner::run_at(const MethodSpec& spec, const Eigen::Vector3d& target, int target_id,
                                     const sim::Demonstration& truth) {
-  return impl_->run_at(spec, target, target_id, truth);
+  return *impl_->run_at(spec, target, target_id, truth, true);
 }
 
-void EpisodeRunner::share_outcomes(std::shared_ptr<OutcomeCache> cache) { impl_->outcomes = std::move(cache); }
+std::optional<EpisodeResult> EpisodeRunner::try_run_at(const MethodSpec& spec, const Eigen::Vector3d& target,
+                                                       int target_id, const sim::Demonstration& truth) {
+  return impl_->run_at(spec, target, target_id, truth, false);
+}
+
+void EpisodeRunner::share_cache(std::shared_ptr<EpisodeCache> cache) { impl_->cache = std::move(cache); }
 
 void EpisodeRunner::record_frames(double fps) {
   impl_->executor.record_frames(fps);

@@ -15,6 +15,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -424,10 +425,11 @@ std::string suite_text(const SuiteSpec& suite) {
   return "# " + suite.source + " with demo_seeds from --seed\n" + std::string(out.c_str()) + "\n";
 }
 
-/// What the episodes of a suite share, read-only, across the workers: per task (and plant) the
-/// task, its scene, and per demonstrator seed the demonstrations and an outcome cache. Session
-/// 3 runs harvesting's demonstrations (recorded in the lab) on the plant scene. prepare()
-/// every episode, then record() the demonstrations, before the workers start.
+/// What the episodes of a suite share across the workers: per task (and plant) the task, its
+/// scene, and per demonstrator seed the demonstrations and a cache of outcomes (the rollouts'
+/// cache is one for all). Session 3 runs harvesting's demonstrations (recorded in the lab) on
+/// the plant scene. prepare() every episode, then record() the demonstrations, before the
+/// workers start.
 class Settings {
  public:
   Settings(const SuiteSpec& suite, const kinematics::Chain& chain) : suite_(suite), chain_(chain) {}
@@ -440,14 +442,17 @@ class Settings {
       s.model = sim::load_model(s.task.scene);
       if (e.session == 3) s.fruits = episode::plant_fruits(s.model, s.task.scene);
     }
-    if (!s.outcomes.count(e.seed)) s.outcomes[e.seed] = episode::make_outcome_cache();
+    if (!s.caches.count(e.seed)) {
+      s.caches[e.seed] = episode::make_episode_cache(first_cache_);
+      if (!first_cache_) first_cache_ = s.caches[e.seed];
+    }
   }
 
   /// Records the demonstrations of every setting and seed prepared, on `jobs` threads.
   void record(int jobs) {
     std::vector<std::pair<Setting*, std::uint64_t>> work;
     for (auto& [key, s] : settings_) {
-      for (const auto& [seed, cache] : s.outcomes) work.emplace_back(&s, seed);
+      for (const auto& [seed, cache] : s.caches) work.emplace_back(&s, seed);
     }
     std::vector<std::vector<sim::Demonstration>> demos(work.size()), truth(work.size());
     std::atomic<size_t> next{0};
@@ -470,16 +475,16 @@ class Settings {
     for (std::thread& t : threads) t.join();
     if (!failure.empty()) throw Error(failure);
     for (size_t j = 0; j < work.size(); ++j) {
-      work[j].first->demos[work[j].second] = std::move(demos[j]);
+      work[j].first->demos[work[j].second] = std::make_shared<const std::vector<sim::Demonstration>>(std::move(demos[j]));
       work[j].first->truth[work[j].second] = std::move(truth[j]);
     }
   }
 
-  /// A runner for one worker; `share` its outcomes with the other workers'.
+  /// A runner for one worker; `share` its cache with the other workers'.
   std::unique_ptr<episode::EpisodeRunner> runner(const Episode& e, bool share) const {
     const Setting& s = at(e);
     auto r = std::make_unique<episode::EpisodeRunner>(s.task, chain_, s.demos.at(e.seed), s.model);
-    if (share) r->share_outcomes(s.outcomes.at(e.seed));
+    if (share) r->share_cache(s.caches.at(e.seed));
     return r;
   }
   const sim::TaskSpec& task(const Episode& e) const { return at(e).task; }
@@ -491,23 +496,24 @@ class Settings {
   /// The demonstration at the episode's target (NPE's reference).
   const sim::Demonstration& truth(const Episode& e) const {
     const Setting& s = at(e);
-    return (e.session == 3 ? s.truth : s.demos).at(e.seed)[size_t(e.target)];
+    return (e.session == 3 ? s.truth.at(e.seed) : *s.demos.at(e.seed))[size_t(e.target)];
   }
 
  private:
   struct Setting {
     sim::TaskSpec task;
     sim::ModelPtr model;
-    std::map<std::uint64_t, std::vector<sim::Demonstration>> demos;  // by seed
+    std::map<std::uint64_t, episode::Demonstrations> demos;          // by seed
     std::map<std::uint64_t, std::vector<sim::Demonstration>> truth;  // session 3: at the fruits
     std::vector<Eigen::Vector3d> fruits;
-    std::map<std::uint64_t, std::shared_ptr<episode::OutcomeCache>> outcomes;  // by seed
+    std::map<std::uint64_t, std::shared_ptr<episode::EpisodeCache>> caches;  // by seed
   };
   const Setting& at(const Episode& e) const { return settings_.at({e.task, e.session == 3}); }
 
   const SuiteSpec& suite_;
   const kinematics::Chain& chain_;
   std::map<std::pair<std::string, bool>, Setting> settings_;  // (task, on the plant)
+  std::shared_ptr<episode::EpisodeCache> first_cache_;        // whose rollouts every setting shares
 };
 
 /// Renders the episodes the policy selects from a whole suite's rows (in the suite's order),
@@ -612,17 +618,35 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
   Progress progress(suite.name, todo.size(), o.progress_tty);
   g_interrupted = false;
   const auto previous_handler = std::signal(SIGINT, on_sigint);
+  // an episode whose plan another worker is executing right now waits in `deferred` (instead
+  // of its worker) until the list is done
+  std::deque<long> deferred;
   const auto worker = [&]() {
     std::map<std::tuple<std::string, std::uint64_t, bool>, std::unique_ptr<episode::EpisodeRunner>> runners;
     try {
-      for (size_t j = next++; j < todo.size() && !g_interrupted; j = next++) {
-        const long i = todo[j];
+      while (!g_interrupted) {
+        long i = -1;
+        const size_t j = next++;
+        if (j < todo.size()) {
+          i = todo[j];
+        } else {
+          std::lock_guard<std::mutex> lock(io_mutex);
+          if (deferred.empty() || !failure.empty()) break;
+          i = deferred.front();
+          deferred.pop_front();
+        }
         const Episode& e = episodes[static_cast<size_t>(i)];
-        const bool plant = e.session == 3;
-        auto& runner = runners[{e.task, e.seed, plant}];
+        auto& runner = runners[{e.task, e.seed, e.session == 3}];
         if (!runner) runner = settings.runner(e, true);
-        const episode::EpisodeResult r =
-            plant ? runner->run_at(e.spec, settings.target(e), e.target, settings.truth(e)) : runner->run(e.spec, e.target);
+        const std::optional<episode::EpisodeResult> result =
+            j < todo.size() ? runner->try_run_at(e.spec, settings.target(e), e.target, settings.truth(e))
+                            : runner->run_at(e.spec, settings.target(e), e.target, settings.truth(e));
+        if (!result) {
+          std::lock_guard<std::mutex> lock(io_mutex);
+          deferred.push_back(i);
+          continue;
+        }
+        const episode::EpisodeResult& r = *result;
         const std::string line = std::to_string(i) + "," + row(e, r) + "\n";
         std::lock_guard<std::mutex> lock(io_mutex);
         if (std::fputs(line.c_str(), journal) < 0 || std::fflush(journal) != 0) {

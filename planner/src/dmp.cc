@@ -96,6 +96,34 @@ std::vector<std::string> DmpParams::column_names() const {
   return names;
 }
 
+std::string to_bytes(const DmpParams& p) {
+  std::string out;
+  const auto raw = [&](const void* data, std::size_t size) { out.append(static_cast<const char*>(data), size); };
+  const auto scalar = [&](const auto& v) { raw(&v, sizeof v); };
+  const auto matrix = [&](const auto& m) {
+    for (const Eigen::Index n : {m.rows(), m.cols()}) scalar(n);
+    raw(m.data(), sizeof(double) * static_cast<std::size_t>(m.size()));
+  };
+  scalar(p.formulation);
+  for (double v : {p.alpha_y, p.beta_y, p.alpha_x, p.tau, p.dt}) scalar(v);
+  matrix(p.basis.centers);
+  matrix(p.basis.widths);
+  scalar(p.dof_names.size());
+  for (const std::string& name : p.dof_names) {
+    scalar(name.size());
+    out += name;
+  }
+  matrix(p.y0);
+  matrix(p.g);
+  matrix(p.weights);
+  scalar(p.orientation_column);
+  raw(p.q0.coeffs().data(), 4 * sizeof(double));
+  raw(p.qg.coeffs().data(), 4 * sizeof(double));
+  matrix(p.orientation_weights);
+  raw(p.orientation_e0.data(), 3 * sizeof(double));
+  return out;
+}
+
 void DmpParams::validate() const {
   const int n = n_dofs();
   const auto field = [](const std::string& what) { throw Error("DMP " + what); };

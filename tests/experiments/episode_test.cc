@@ -192,6 +192,37 @@ TEST(Episode, TheSameEpisodeTwiceGivesTheSameResult) {
   EXPECT_EQ(a.execution.executed_tool.values, b.execution.executed_tool.values);
 }
 
+// Two code paths: runners sharing one cache (rollouts and outcomes computed once, across
+// runners, database sizes and the guard) against a runner that computes everything.
+TEST(Episode, ASharedCacheChangesNoResult) {
+  Fixture& f = fixture("irrigation");
+  const auto without_times = [](const EpisodeResult& r) {
+    nlohmann::json j = nlohmann::json::parse(format_result_json(r));
+    j.erase("time_ms");
+    return j.dump();
+  };
+  const std::shared_ptr<EpisodeCache> cache = make_episode_cache();
+  EpisodeRunner a(f.task, f.chain, f.demos, f.model), b(f.task, f.chain, f.demos, f.model);
+  a.share_cache(cache);
+  b.share_cache(make_episode_cache(cache));  // b's outcomes are its own, its rollouts a's
+  int n = 0;
+  for (int target : {3, 12}) {
+    for (bool guard : {false, true}) {
+      for (int k : {1, 2, 3}) {
+        MethodSpec s = spec("conventional-db", k);
+        s.workspace_guard = guard;
+        const std::string fresh = without_times(f.runner->run(s, target));
+        EpisodeRunner& cached = n++ % 2 ? a : b;
+        const std::optional<EpisodeResult> tried = cached.try_run_at(s, f.task.target(target), target, f.demos[size_t(target)]);
+        ASSERT_TRUE(tried.has_value()) << "nothing is in flight on another thread";
+        EXPECT_EQ(without_times(*tried), fresh) << "target " << target << " k " << k << " guard " << guard;
+        EXPECT_EQ(without_times(a.run(s, target)), fresh) << "from the cache";
+        EXPECT_EQ(a.run(s, target).sim_ms, 0.0) << "a plan a has run is not simulated again";
+      }
+    }
+  }
+}
+
 TEST(EpisodeCli, RunsAnEpisodeAsTableAndJsonAndRejectsBadInput) {
   const auto table = run_furrow("episode --task seeding --method conventional-1 --target-id 0");
   EXPECT_EQ(table.exit_code, 0) << table.output;

@@ -189,6 +189,37 @@ TEST(OrientationDmp, StaysUnitNormReproducesAndReachesGoal) {
   }
 }
 
+TEST(DmpBytes, EqualForACopyAndDifferentAfterAChangeToAnyField) {
+  const DmpParams p = fit_with(orientation_demo(), Formulation::kIjspeert);
+  ASSERT_TRUE(p.has_orientation());
+  EXPECT_EQ(to_bytes(p), to_bytes(DmpParams(p)));
+  EXPECT_EQ(to_bytes(p), to_bytes(fit_with(orientation_demo(), Formulation::kIjspeert))) << "a refit";
+  const std::vector<std::pair<const char*, void (*)(DmpParams&)>> changes = {
+      {"formulation", [](DmpParams& q) { q.formulation = Formulation::kRelative; }},
+      {"alpha_y", [](DmpParams& q) { q.alpha_y *= 2.0; }},
+      {"beta_y", [](DmpParams& q) { q.beta_y *= 2.0; }},
+      {"alpha_x", [](DmpParams& q) { q.alpha_x *= 2.0; }},
+      {"tau", [](DmpParams& q) { q.tau *= 2.0; }},
+      {"dt", [](DmpParams& q) { q.dt *= 2.0; }},
+      {"basis centre", [](DmpParams& q) { q.basis.centers(3) += 1e-3; }},
+      {"basis width", [](DmpParams& q) { q.basis.widths(3) += 1e-3; }},
+      {"DoF name", [](DmpParams& q) { q.dof_names[0] += "'"; }},
+      {"y0", [](DmpParams& q) { q.y0(0) += 1e-3; }},
+      {"g", [](DmpParams& q) { q.g(0) += 1e-3; }},
+      {"weight", [](DmpParams& q) { q.weights(0, 7) += 1e-3; }},
+      {"orientation column", [](DmpParams& q) { q.orientation_column = 0; }},
+      {"q0", [](DmpParams& q) { q.q0 = quat::exp(Eigen::Vector3d(1e-3, 0, 0)) * q.q0; }},
+      {"qg", [](DmpParams& q) { q.qg = quat::exp(Eigen::Vector3d(1e-3, 0, 0)) * q.qg; }},
+      {"orientation weight", [](DmpParams& q) { q.orientation_weights(1, 7) += 1e-3; }},
+      {"orientation e0", [](DmpParams& q) { q.orientation_e0(2) += 1e-3; }},
+  };
+  for (const auto& [field, change] : changes) {
+    DmpParams q = p;
+    change(q);
+    EXPECT_NE(to_bytes(p), to_bytes(q)) << field;
+  }
+}
+
 TEST(OrientationDmp, ReproducesARotationOfMoreThanHalfATurn) {
   // 1.3 pi about a tilted axis: the short way round to the goal is the other direction
   const int n = 301;

@@ -30,6 +30,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -111,9 +112,16 @@ struct EpisodeResult {
   sim::ExecutionResult execution;  ///< the run (empty when not executed)
 };
 
-/// The outcomes of distinct plans, shared by runners across threads (thread-safe).
-class OutcomeCache;
-std::shared_ptr<OutcomeCache> make_outcome_cache();
+/// The outcomes of distinct plans and the rollouts of recent distinct DMPs, shared by runners
+/// across threads (thread-safe).
+class EpisodeCache;
+/// A cache for the runners of one task, scene and demonstration set. `share_rollouts_with`
+/// (optional): keep the rollouts in that cache's memory budget instead (a DMP's rollout
+/// depends on the DMP alone, so every task of a suite can share them).
+std::shared_ptr<EpisodeCache> make_episode_cache(const std::shared_ptr<EpisodeCache>& share_rollouts_with = nullptr);
+
+/// A task's demonstrations by target id, shared read-only by the runners of several workers.
+using Demonstrations = std::shared_ptr<const std::vector<sim::Demonstration>>;
 
 /// Runs episodes of one task. Caches fitted demonstrations; not thread-safe: one per worker.
 class EpisodeRunner {
@@ -122,6 +130,9 @@ class EpisodeRunner {
   /// scene, shared read-only and kept by reference: it must outlive the runner, unmoved.
   EpisodeRunner(const sim::TaskSpec& task, const kinematics::Chain& chain,
                 std::vector<sim::Demonstration> demos, const sim::ModelPtr& model);
+  /// The same, sharing `demos` (not null) with other runners instead of copying them.
+  EpisodeRunner(const sim::TaskSpec& task, const kinematics::Chain& chain, Demonstrations demos,
+                const sim::ModelPtr& model);
   ~EpisodeRunner();
 
   /// Plans the task at `target`. `segment_goals` (one per segment, optional) replaces the
@@ -134,20 +145,25 @@ class EpisodeRunner {
   /// Plans, maps onto the robot, executes and judges the episode at grid target `target_id`.
   EpisodeResult run(const MethodSpec& spec, int target_id);
 
-  /// Look up (and store) the outcome of every plan in `cache`: a plan already run (the same
-  /// bytes at the same target, e.g. conventional-db choosing the same demo for several database
-  /// sizes, or a guard that clamps nothing) is not run again. Share one cache among the runners
-  /// of one task, scene and demonstration set only. Cached results carry no execution trace.
-  /// Null (the default): every plan is executed.
-  void share_outcomes(std::shared_ptr<OutcomeCache> cache);
+  /// Look up (and store) every DMP rollout and every plan's outcome in `cache`: a DMP already
+  /// rolled out (the same bytes) is not rolled out again, and a plan already run (the same bytes
+  /// at the same target, e.g. conventional-db choosing the same demo for several database sizes,
+  /// or a guard that clamps nothing) is not run again. The results are those without the cache.
+  /// Share one cache among the runners of one task, scene and demonstration set only. Cached
+  /// outcomes carry no execution trace. Null (the default): everything is computed.
+  void share_cache(std::shared_ptr<EpisodeCache> cache);
 
   /// The same episode at any target position (session 3's fruits on the plant): `target_id`
   /// labels the result, `truth` is the demonstration at that target (NPE and key errors).
   EpisodeResult run_at(const MethodSpec& spec, const Eigen::Vector3d& target, int target_id,
                        const sim::Demonstration& truth);
+  /// As run_at(), but nothing, at once, when another runner sharing the cache is executing the
+  /// same plan right now (instead of waiting for its outcome): come back to the episode later.
+  std::optional<EpisodeResult> try_run_at(const MethodSpec& spec, const Eigen::Vector3d& target, int target_id,
+                                          const sim::Demonstration& truth);
 
   /// Record the executed state every 1/fps of simulated time (EpisodeResult::execution.frames,
-  /// for rendering); such episodes are always executed, never taken from the outcome cache.
+  /// for rendering); such episodes are always executed, never taken from the cache.
   /// 0 (the default) records none.
   void record_frames(double fps);
 

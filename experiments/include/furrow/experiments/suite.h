@@ -5,8 +5,9 @@
 ///
 /// Sessions (paper Sec. IV.B.4):
 ///   1  conventional-db with k = 1..25 demonstrations over the targets of every task. Many k
-///      choose the same demonstration for a target; such episodes are computed once (the runner
-///      caches outcomes by plan) and the rows are not changed by it.
+///      choose the same demonstration for a target; such episodes are computed once (the runners
+///      share DMP rollouts by their bytes and outcomes by plan) and the rows are not changed by
+///      it. A worker that meets a plan another worker is executing defers that episode.
 ///   2  every other method of the suite over the targets; conventional-db's rows at M_i demos
 ///      (the smallest k with SR > 90 % in session 1; 25 if none) are session 1's rows at k = M_i.
 ///   3  harvesting on the plant scene (models/scenes/harvesting_plant.xml): every method of the
@@ -98,7 +99,7 @@ struct RunOptions {
   int jobs = 0;           ///< worker threads; 0: the number of cores
   int shard = 1;          ///< this shard, 1..shards
   /// Shard I of N runs the I-th of N contiguous blocks of the suite's episodes (n (I-1) / N
-  /// up to n I / N): neighbours share tasks, demonstrations and plans (the outcome cache).
+  /// up to n I / N): neighbours share tasks, demonstrations and plans (the runners' cache).
   int shards = 1;
   bool resume = false;    ///< skip the episodes already in out/journal.csv
   bool progress_tty = false;  ///< redraw a progress bar in place (stderr is a terminal)

@@ -114,6 +114,10 @@ struct DmpParams {
   void validate() const;
 };
 
+/// Every field of `params`, as raw bytes: equal bytes roll out identically, so the bytes can key
+/// a memo of rollouts. A field added to DmpParams must be added here (dmp_test checks each one).
+std::string to_bytes(const DmpParams& params);
+
 /// Fit a DMP to a demonstration (Eqs. 5-6). y0, g and tau are the demo's first sample, last
 /// sample and duration. Velocities and accelerations come from second-order finite differences.
 /// Throws furrow::Error for fewer than 10 samples or non-finite values, and DegenerateDofError
