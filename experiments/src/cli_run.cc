@@ -78,6 +78,9 @@ void add_run_command(CLI::App& app) {
     if (st.complete) std::printf("report: %s/report.md\n", ro.out.c_str());
     if (st.complete && ro.render != "none") {
       std::printf("renders (%.0f s): %s/index.md\n", st.render_s, ro.renders_dir.c_str());
+    } else if (st.complete) {
+      std::printf("renders: none; draw a sample of the episodes with: furrow run %s --resume --out %s --render sample\n",
+                  o->suite.c_str(), ro.out.c_str());
     }
     if (o->update_baseline) {
       if (!st.complete) throw Error("--update-baseline: the run is not complete (a shard?)");

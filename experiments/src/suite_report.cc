@@ -233,6 +233,10 @@ std::string report_markdown(const SuiteSpec& suite, const json& summary, const s
   if (!renders_index.empty()) {
     md << "- [the rendered episodes](" << renders_index << "): contact sheets of the sampled failures and "
           "successes, failures first, and their frames\n";
+  } else {
+    md << "- renders: none in this run. `furrow run " << suite.name << " --resume --out DIR --render sample` "
+          "draws a sample of the successes and failures (`failures` or `all` draw more), and "
+          "`furrow render --results DIR --episode ID` any one episode\n";
   }
   md << "- `episodes.csv`: one row per episode; `summary.json`: every figure above and the p-values\n"
         "- `plots/`: the figures; `manifest.json`: revision, versions, machine, wall time, peak memory\n";

@@ -8,7 +8,7 @@ tasks: [harvesting, digging, seeding, irrigation]
 demo_seeds: [1]
 workspace_guard: [false, true]
 dbt_minutes_per_demo: 5          # the paper's recording time per demonstration
-render: sample                   # contact sheets and frames: renders/paper/index.md
+render: none                     # episodes only (a minute); --render sample draws 82 of them (minutes)
 methods:
   - {method: conventional-1}
   - {method: conventional-db}    # session 2: at M_i demos, from session 1

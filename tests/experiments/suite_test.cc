@@ -136,6 +136,14 @@ methods:
   EXPECT_LE(m, 25);
   const std::string report = read_file(dir.file("out/report.md"));
   EXPECT_NE(report.find("| irrigation | 6 | " + std::to_string(m) + " |"), std::string::npos) << report;
+  // rendered nothing (the suite's default): the run and the report say how to
+  EXPECT_NE(r.output.find("renders: none; draw a sample of the episodes with: furrow run " + suite + " --resume --out " +
+                          dir.file("out") + " --render sample"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(report.find("- renders: none in this run. `furrow run s1 --resume --out DIR --render sample`"),
+            std::string::npos)
+      << report;
   // every session-2 row is the session-1 row at k = M_i, but for its session
   const std::string csv = read_file(dir.file("out/episodes.csv"));
   for (int target : {0, 12}) {
