@@ -53,6 +53,13 @@ std::vector<Eigen::Vector3d> realised_starts(const sim::Demonstration& d) {
   return starts;
 }
 
+/// The result as JSON without its timings (which vary from run to run).
+std::string without_times(const EpisodeResult& r) {
+  nlohmann::json j = nlohmann::json::parse(format_result_json(r));
+  j.erase("time_ms");
+  return j.dump();
+}
+
 MethodSpec spec(const std::string& method, int db_size = 0) {
   MethodSpec s;
   s.method = method;
@@ -180,11 +187,6 @@ TEST(Episode, APlanTheServosCannotFollowIsATrackingFailure) {
 
 TEST(Episode, TheSameEpisodeTwiceGivesTheSameResult) {
   Fixture& f = fixture("irrigation");
-  const auto without_times = [](const EpisodeResult& r) {
-    nlohmann::json j = nlohmann::json::parse(format_result_json(r));
-    j.erase("time_ms");
-    return j.dump();
-  };
   const EpisodeResult a = f.runner->run(spec("proposed-2"), 7);
   const EpisodeResult b = f.runner->run(spec("proposed-2"), 7);
   EXPECT_EQ(without_times(a), without_times(b));
@@ -196,11 +198,6 @@ TEST(Episode, TheSameEpisodeTwiceGivesTheSameResult) {
 // runners, database sizes and the guard) against a runner that computes everything.
 TEST(Episode, ASharedCacheChangesNoResult) {
   Fixture& f = fixture("irrigation");
-  const auto without_times = [](const EpisodeResult& r) {
-    nlohmann::json j = nlohmann::json::parse(format_result_json(r));
-    j.erase("time_ms");
-    return j.dump();
-  };
   const std::shared_ptr<EpisodeCache> cache = make_episode_cache();
   EpisodeRunner a(f.task, f.chain, f.demos, f.model), b(f.task, f.chain, f.demos, f.model);
   a.share_cache(cache);
