@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# ./furrow fuzz [SECONDS]: runs each libFuzzer target for SECONDS (default 60) on its seed corpus
-# (fuzz/corpus/<target>/, read only) plus a working corpus in BUILD/fuzz-corpus/<target>/ that
-# keeps what it finds between runs. A crash lands in BUILD/fuzz-artifacts/<target>/; the summary
+# ./furrow fuzz [SECONDS]: runs each libFuzzer target for SECONDS (default 60) on its seed corpora
+# (the project's own files of that format, see seeds_of, and fuzz/corpus/<target>/; read only)
+# plus a working corpus in BUILD/fuzz-corpus/<target>/ that keeps what it finds between runs. A crash lands in BUILD/fuzz-artifacts/<target>/; the summary
 # says how many executions each target ran and what it found. Exit code 1 if anything crashed.
 #   usage: fuzz/run.sh BUILD_DIR [SECONDS]
 set -euo pipefail
@@ -10,6 +10,19 @@ build="$1"
 seconds="${2:-60}"
 case "$seconds" in ''|*[!0-9]*) echo "furrow fuzz: SECONDS must be a whole number, got '$seconds'" >&2; exit 2 ;; esac
 targets=(csv suite_yaml task_yaml dmp_json)
+root="$(cd "$here/.." && pwd)"
+# seed corpora: the project's files of each format (examples, models, the malformed inputs of
+# tests/bad_inputs, read where they are) and fuzz/corpus/<target>/, the seeds found nowhere else
+seeds_of() {
+  case "$1" in
+    csv) seeds=("$root/examples" "$root/tests/bad_inputs/csv") ;;
+    suite_yaml) seeds=("$root/models/suites" "$root/tests/bad_inputs/suite") ;;
+    task_yaml) seeds=("$root/models/tasks" "$root/tests/bad_inputs/task") ;;
+    dmp_json) seeds=("$root/tests/bad_inputs/dmp") ;;
+  esac
+  [ -d "$here/corpus/$1" ] && seeds+=("$here/corpus/$1")
+  return 0
+}
 # leaks are findings too; UB aborts (the build has -fno-sanitize-recover)
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
@@ -21,12 +34,13 @@ for t in "${targets[@]}"; do
   artifacts="$build/fuzz-artifacts/$t"
   log="$build/fuzz-$t.log"
   mkdir -p "$work" "$artifacts"
+  seeds_of "$t"
   dict=()
   [ -f "$here/dict/$t.dict" ] && dict=(-dict="$here/dict/$t.dict")
   echo "furrow fuzz: $t for ${seconds} s (log: $log)" >&2
   set +e
   "$bin" -max_total_time="$seconds" -print_final_stats=1 -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
-    "${dict[@]}" -artifact_prefix="$artifacts/" "$work" "$here/corpus/$t" >"$log" 2>&1
+    "${dict[@]}" -artifact_prefix="$artifacts/" "$work" "${seeds[@]}" >"$log" 2>&1
   rc=$?
   set -e
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)

@@ -1,3 +1,0 @@
-# a list instead of a map
-- task: seeding
-- scene: scenes/seeding.xml
