@@ -8,8 +8,7 @@
 # summary.json, report.md, plots). It is plain bash too: GNU parallel's script and you can run it
 # outside Slurm (bash experiments/slurm/furrow-merge.sbatch RESULTS N).
 #
-# Environment: FURROW (as in furrow-array.sbatch); FURROW_SKIP_REPORT=1 skips `furrow report`
-# (for a furrow binary that predates it: merge alone writes episodes.csv and summary.json).
+# Environment: FURROW (as in furrow-array.sbatch).
 #SBATCH --job-name=furrow-merge
 #SBATCH --cpus-per-task=1
 #SBATCH --time=01:00:00
@@ -37,9 +36,5 @@ for i in $(seq 1 "$shards"); do
   dirs+=("$results/shard-$i")
 done
 "$furrow" merge "${dirs[@]}" --out "$results/merged"
-if [ "${FURROW_SKIP_REPORT:-0}" = 1 ]; then
-  echo "furrow-merge: FURROW_SKIP_REPORT=1: not running furrow report"
-else
-  "$furrow" report "$results/merged"
-fi
+"$furrow" report "$results/merged"
 echo "furrow-merge: $shards shard(s) merged into $results/merged"

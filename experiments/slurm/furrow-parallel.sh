@@ -13,8 +13,7 @@
 # Each shard runs `furrow run SUITE --shard I/N --out RESULTS/shard-I --resume`, its output in
 # RESULTS/shard-I.log, and GNU parallel's job log in RESULTS/parallel.joblog. Run the same
 # command again after a failure or a kill: finished shards do nothing, the others go on from their
-# journals. Environment: FURROW (the furrow binary; default build/bin/furrow of this checkout),
-# FURROW_SKIP_REPORT=1 (see furrow-merge.sbatch).
+# journals. Environment: FURROW (the furrow binary; default build/bin/furrow of this checkout).
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)

@@ -26,9 +26,7 @@ methods:
   - {method: proposed-2}
   - {method: pastor2009-1}
 YAML
-skip_report=0
-"$furrow" --help 2>/dev/null | grep -qE '^ +report +' || { echo "NOTE: no 'furrow report' in this build: merge only"; skip_report=1; }
-export FURROW=$furrow FURROW_SKIP_REPORT=$skip_report
+export FURROW=$furrow
 
 timeout 300 "$furrow" run "$tmp/tiny.yaml" --jobs 2 --out "$tmp/plain" > "$tmp/plain.log" 2>&1 ||
   { cat "$tmp/plain.log"; fail "the plain run failed"; }
@@ -40,7 +38,7 @@ for i in 1 2 3; do
 done
 [ "$(wc -l < "$tmp/results/parallel.joblog")" -eq 4 ] || fail "GNU parallel's job log does not list 3 jobs"
 cmp "$tmp/plain/episodes.csv" "$tmp/results/merged/episodes.csv" || fail "merged episodes.csv differs from the plain run's"
-[ "$skip_report" = 1 ] || [ -s "$tmp/results/merged/report.md" ] || fail "no report.md"
+[ -s "$tmp/results/merged/report.md" ] || fail "no report.md"
 cp "$tmp/results/merged/episodes.csv" "$tmp/first.csv"
 timeout 300 "$src/experiments/slurm/furrow-parallel.sh" -P 3 -t 1 "$tmp/tiny.yaml" "$tmp/results" 3 > "$tmp/again.log" 2>&1 ||
   { cat "$tmp/again.log"; fail "running it again failed"; }

@@ -194,15 +194,9 @@ done
 say "slurm $(sinfo -V | awk '{print $2}') up: slurmctld pid $(cat "$tmp/slurmctld.bgpid"), slurmd pid $(cat "$tmp/slurmd.bgpid"), node idle"
 
 # ---- submit exactly as experiments/slurm/README.md says ----
-skip_report=0
-if ! "$furrow" --help 2>/dev/null | grep -qE '^ +report +'; then
-  say "NOTE: this furrow has no 'report' command yet: the merge job runs furrow merge only (FURROW_SKIP_REPORT=1)"
-  skip_report=1
-fi
 cd "$tmp/work" || fail "cd $tmp/work"
 t_submit=$(now_ms)
-submitted=$(FURROW="$furrow" FURROW_SKIP_REPORT=$skip_report \
-            "$src/experiments/slurm/submit.sh" "$suite" "$tmp/results" "$shards" --cpus-per-task=1 2>&1) ||
+submitted=$(FURROW="$furrow" "$src/experiments/slurm/submit.sh" "$suite" "$tmp/results" "$shards" --cpus-per-task=1 2>&1) ||
   fail "submit.sh failed: $submitted"
 echo "$submitted"
 array_id=$(echo "$submitted" | sed -n 's/^array job \([0-9]*\).*/\1/p')
@@ -276,7 +270,7 @@ if ! cmp "$plain" "$merged"; then
   diff "$plain" "$merged" | head -n 20 >&2
   fail "merged episodes.csv differs from the plain run's"
 fi
-[ "$skip_report" = 1 ] || [ -s "$tmp/results/merged/report.md" ] || fail "furrow report wrote no report.md"
+[ -s "$tmp/results/merged/report.md" ] || fail "furrow report wrote no report.md"
 
 t1=$(now_ms)
 say "PASS: $rows rows, merged episodes.csv byte-identical to the plain run"
