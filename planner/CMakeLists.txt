@@ -5,6 +5,13 @@ add_library(furrow_planner
   src/dmp.cc
   src/quaternion.cc
   src/generalize.cc
+  src/methods/common.cc
+  src/methods/conventional_1.cc
+  src/methods/conventional_db.cc
+  src/methods/proposed_2.cc
+  src/methods/pastor2009_1.cc
+  src/methods/interp_n.cc
+  src/methods/registry.cc
   src/metrics.cc
   src/stats.cc
 )

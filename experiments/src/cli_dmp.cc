@@ -235,8 +235,9 @@ void add_dmp_commands(CLI::App& app) {
 
   auto gen_o = std::make_shared<GeneralizeOptions>();
   CLI::App* gen = dmp->add_subcommand("generalize", "Plan for a new goal from demonstrations");
-  gen->add_option("--method", gen_o->method, "conventional-1 | conventional-db | proposed-2 | pastor2009-1")
-      ->required();
+  std::string ids;
+  for (const std::string& id : generalize::method_ids()) ids += (ids.empty() ? "" : " | ") + id;
+  gen->add_option("--method", gen_o->method, ids)->required();
   gen->add_option("--demo", gen_o->demos, "Demonstration CSV (repeat for several)")->required();
   gen->add_option("--goal", gen_o->goal, "New goal, one value per column")->required();
   gen->add_option("--start", gen_o->start, "New start (default: the first demo's)");

@@ -10,6 +10,7 @@
 #include "furrow/experiments/model_check.h"
 #include "furrow/experiments/task_yaml.h"
 #include "furrow/planner/error.h"
+#include "furrow/planner/generalize.h"
 #include "furrow/sim/model.h"
 
 namespace furrow::cli {
@@ -27,8 +28,7 @@ episode::MethodSpec method_spec(const EpisodeOptions& o) {
   episode::MethodSpec spec;
   spec.method = o.method;
   spec.db_size = o.db_size;
-  if (spec.db_size == 0 && o.method == "conventional-db") spec.db_size = 9;
-  if (spec.db_size == 0 && o.method == "interp-n") spec.db_size = 4;
+  if (spec.db_size == 0 && o.method != episode::kReplay) spec.db_size = generalize::method(o.method).default_db_size();
   spec.workspace_guard = o.guard;
   return spec;
 }
@@ -49,10 +49,11 @@ std::unique_ptr<episode::EpisodeRunner> make_runner(const EpisodeOptions& o, sim
 
 void add_common(CLI::App* cmd, EpisodeOptions& o) {
   cmd->add_option("--task", o.task, "digging | seeding | irrigation | harvesting, or a task YAML")->required();
-  cmd->add_option("--method", o.method, "conventional-1 | conventional-db | proposed-2 | pastor2009-1 | interp-n")
-      ->capture_default_str();
+  std::string ids = "replay";
+  for (const std::string& id : generalize::method_ids()) ids += " | " + id;
+  cmd->add_option("--method", o.method, ids)->capture_default_str();
   cmd->add_option("--demos", o.demos, "Demonstrations written by `furrow demos` (default: record them now)");
-  cmd->add_option("--db-size", o.db_size, "conventional-db: demos in the database (default 9); interp-n: 4 or 9");
+  cmd->add_option("--db-size", o.db_size, "Demos in the database of a method that takes one (default: the method's)");
   cmd->add_flag("--workspace-guard", o.guard, "Clamp the plan into the task's workspace box");
 }
 

@@ -98,54 +98,40 @@ void measure(const sim::TaskSpec& task, const TaskPlan& plan, const sim::Demonst
 
 std::string MethodSpec::label() const {
   std::string l = method;
-  if (method == "conventional-db" || method == "interp-n") l += "/" + std::to_string(db_size);
+  if (generalize::is_method(method)) l = generalize::method(method).label(db_size);
   if (workspace_guard) l += "+guard";
   return l;
 }
 
 void validate(const MethodSpec& spec, const sim::TaskSpec& task) {
-  if (spec.method != kReplay) generalize::make_method(spec.method);  // throws for an unknown id
-  if (spec.method == "conventional-db" && (spec.db_size < 1 || spec.db_size > task.n_targets())) {
-    throw Error("conventional-db: db_size " + std::to_string(spec.db_size) + " must be in 1.." +
-                std::to_string(task.n_targets()));
-  }
-  if (spec.method == "interp-n" && spec.db_size != 4 && spec.db_size != 9) {
-    throw Error("interp-n: db_size " + std::to_string(spec.db_size) + " must be 4 or 9");
-  }
   if (spec.n_kernels < 2) throw Error("kernels " + std::to_string(spec.n_kernels) + " must be >= 2");
+  if (spec.method == kReplay) return;
+  if (!generalize::is_method(spec.method)) {
+    std::string ids = kReplay;
+    for (const std::string& id : generalize::method_ids()) ids += ", " + id;
+    throw Error("method: expected one of " + ids + ", got '" + spec.method + "'");
+  }
+  generalize::method(spec.method).check_db_size(spec.db_size, task.n_targets());
 }
 
-std::vector<int> farthest_point_targets(const sim::TaskSpec& task, int k) {
-  std::vector<int> chosen{task.middle_target};
-  std::vector<double> nearest(task.n_targets(), std::numeric_limits<double>::infinity());
-  while (static_cast<int>(chosen.size()) < k) {
-    const Eigen::Vector3d last = task.target(chosen.back());
-    int best = -1;
-    for (int id = 0; id < task.n_targets(); ++id) {
-      nearest[id] = std::min(nearest[id], (task.target(id) - last).norm());
-      if (nearest[id] > 0.0 && (best < 0 || nearest[id] > nearest[best] + 1e-12)) best = id;
-    }
-    if (best < 0) break;
-    chosen.push_back(best);
-  }
-  return chosen;
+generalize::Grid grid_of(const sim::TaskSpec& task) {
+  generalize::Grid grid;
+  grid.rows = task.rows;
+  grid.columns = task.columns;
+  for (int id = 0; id < task.n_targets(); ++id) grid.targets.push_back(task.target(id));
+  grid.middle = task.middle_target;
+  grid.boundary = {task.boundary_targets[0], task.boundary_targets[1]};
+  return grid;
 }
 
 std::vector<int> database_targets(const sim::TaskSpec& task, const MethodSpec& spec) {
-  if (spec.method == "proposed-2") return {task.boundary_targets[0], task.boundary_targets[1]};
-  if (spec.method == "conventional-db") return farthest_point_targets(task, spec.db_size);
-  if (spec.method == "interp-n") {
-    const std::vector<int> lines = spec.db_size == 4 ? std::vector<int>{0, task.rows - 1}
-                                                     : std::vector<int>{0, task.rows / 2, task.rows - 1};
-    const std::vector<int> cols = spec.db_size == 4 ? std::vector<int>{0, task.columns - 1}
-                                                    : std::vector<int>{0, task.columns / 2, task.columns - 1};
-    std::vector<int> ids;
-    for (int r : lines) {
-      for (int c : cols) ids.push_back(r * task.columns + c);
-    }
-    return ids;
-  }
-  return {task.middle_target};
+  if (spec.method == kReplay) return {};
+  return generalize::method(spec.method).demos(grid_of(task), spec.db_size);
+}
+
+int demos_recorded(const sim::TaskSpec& task, const MethodSpec& spec) {
+  if (spec.method == kReplay) return task.n_targets();
+  return generalize::method(spec.method).demos_recorded(grid_of(task), spec.db_size);
 }
 
 namespace {
@@ -349,7 +335,7 @@ struct EpisodeRunner::Impl {
     validate(spec, task);
     TaskPlan out;
     if (spec.method == kReplay) return replay_plan(target);
-    const auto method = generalize::make_method(spec.method);
+    const generalize::Method* method = &generalize::method(spec.method);
     out.demos_used = database_targets(task, spec);
     std::vector<const sim::Demonstration*> used;
     std::vector<std::vector<sim::DemoMove>> used_moves;

@@ -36,12 +36,12 @@ nlohmann::json moments(const std::vector<double>& v) {
   return {{"mean", v.empty() ? NAN : stats::mean(v)}, {"sd", v.size() < 2 ? NAN : stats::standard_deviation(v)}};
 }
 
-/// The number of demonstrations a method records (DBT, Eq. 11): replay needs every target's.
-int demos_recorded(const Row& r, int n_targets) {
-  if (r.method == episode::kReplay) return n_targets;
-  if (r.method == "proposed-2") return 2;
-  if (r.method == "conventional-db" || r.method == "interp-n") return r.db_size;
-  return 1;
+/// The method of a row: the method and database size it gives.
+episode::MethodSpec spec_of(const Row& r, const SuiteSpec&) {
+  episode::MethodSpec spec;
+  spec.method = r.method;
+  spec.db_size = r.db_size;
+  return spec;
 }
 
 /// M_i per (task, seed, guard): the smallest session-1 database with SR > 90 % (every target
@@ -216,13 +216,15 @@ Results summarize(const SuiteSpec& suite, const std::map<long, std::string>& jou
     }
     g["sr_over_seeds"] = moments(sr_seeds);
     g["paper_sr_over_seeds"] = moments(paper_seeds);
-    g["dbt_minutes"] = demos_recorded(*group.front(), suite.n_targets()) * suite.dbt_minutes_per_demo;
-    if (std::get<0>(key) == 2 && tasks.count(std::get<1>(key))) {
+    const std::string& task_name = std::get<1>(key);
+    const sim::TaskSpec grid_task = tasks.count(task_name) ? tasks.at(task_name) : suite_task(task_name, suite);
+    g["dbt_minutes"] = episode::demos_recorded(grid_task, spec_of(*group.front(), suite)) * suite.dbt_minutes_per_demo;
+    if (std::get<0>(key) == 2 && tasks.count(task_name)) {
       // the largest NPE within one grid step of a demonstration the method uses, and elsewhere
-      const sim::TaskSpec& task = tasks.at(std::get<1>(key));
+      const sim::TaskSpec& task = tasks.at(task_name);
       const Row& first = *group.front();
       std::vector<int> demos;
-      if (first.method != episode::kReplay) demos = episode::database_targets(task, {first.method, first.db_size, false, 50});
+      if (first.method != episode::kReplay) demos = episode::database_targets(task, spec_of(first, suite));
       const double step = std::max(task.row_step.norm(), task.column_step.norm()) + 1e-9;
       double near = NAN, far = NAN;
       for (const Row* r : group) {

@@ -1,4 +1,5 @@
-// Generalisation methods: identities at the demonstrations, Eq. (8), look-up, edge cases.
+// Generalisation methods: identities at the demonstrations, Eq. (8), look-up, edge cases, and
+// the registry (which demonstrations each method picks from a grid, labels, database sizes).
 #include "furrow/planner/generalize.h"
 
 #include <gtest/gtest.h>
@@ -196,6 +197,51 @@ TEST(ProjectionWeight, ClosedForm) {
   EXPECT_DOUBLE_EQ(projection_weight(a, b, Eigen::Vector2d(1, 5)), 0.5);
   EXPECT_DOUBLE_EQ(projection_weight(a, b, Eigen::Vector2d(3, -1)), 1.5);
   EXPECT_DOUBLE_EQ(projection_weight(a, a, Eigen::Vector2d(3, -1)), 0.0);
+}
+
+/// The paper's 5 x 5 grid, 5 cm apart (ids row-major), middle 12, boundary corners 0 and 24.
+Grid paper_grid() {
+  Grid grid;
+  grid.rows = grid.columns = 5;
+  for (int id = 0; id < 25; ++id) grid.targets.push_back(Eigen::Vector3d(0.05 * (id / 5), 0.05 * (id % 5), 0.0));
+  grid.middle = 12;
+  grid.boundary = {0, 24};
+  return grid;
+}
+
+TEST(Registry, EachMethodPicksItsDemonstrationsFromTheGrid) {
+  const Grid grid = paper_grid();
+  EXPECT_EQ(method("conventional-1").demos(grid, 0), std::vector<int>{12});
+  EXPECT_EQ(method("pastor2009-1").demos(grid, 0), std::vector<int>{12});
+  EXPECT_EQ(method("proposed-2").demos(grid, 0), (std::vector<int>{0, 24}));
+  EXPECT_EQ(method("interp-n").demos(grid, 4), (std::vector<int>{0, 4, 20, 24}));
+  EXPECT_EQ(method("interp-n").demos(grid, 9), (std::vector<int>{0, 2, 4, 10, 12, 14, 20, 22, 24}));
+  // farthest-point from the middle: the four corners (2 sqrt2 steps away, ties to the lowest id)
+  EXPECT_EQ(method("conventional-db").demos(grid, 5), (std::vector<int>{12, 0, 4, 20, 24}));
+  EXPECT_EQ(method("conventional-db").demos(grid, 25).size(), 25u);
+  for (const std::string& id : method_ids()) {
+    const Method& m = method(id);
+    const int db = m.default_db_size();
+    EXPECT_EQ(m.demos_recorded(grid, db), static_cast<int>(m.demos(grid, db).size())) << id;
+    EXPECT_EQ(m.label(db), m.takes_db_size() ? id + "/" + std::to_string(db) : id);
+    EXPECT_EQ(make_method(id)->id(), id);
+  }
+}
+
+TEST(Registry, RejectsDatabaseSizesAMethodCannotUse) {
+  EXPECT_THROW(method("conventional-1").check_db_size(3, 25), Error);
+  EXPECT_NO_THROW(method("conventional-1").check_db_size(0, 25));
+  EXPECT_THROW(method("conventional-db").check_db_size(0, 25), Error);
+  EXPECT_THROW(method("conventional-db").check_db_size(26, 25), Error);
+  EXPECT_NO_THROW(method("conventional-db").check_db_size(25, 25));
+  EXPECT_THROW(method("interp-n").check_db_size(5, 25), Error);
+  EXPECT_FALSE(is_method("replay"));  // the ceiling is not a generalisation method
+  try {
+    method("nearest");
+    ADD_FAILURE() << "an unknown id was accepted";
+  } catch (const Error& e) {
+    for (const std::string& id : method_ids()) EXPECT_NE(std::string(e.what()).find(id), std::string::npos) << id;
+  }
 }
 
 }  // namespace

@@ -40,6 +40,7 @@
 
 #include "furrow/kinematics/chain.h"
 #include "furrow/planner/dmp.h"
+#include "furrow/planner/generalize.h"
 #include "furrow/sim/demonstrator.h"
 #include "furrow/sim/engine.h"
 #include "furrow/sim/executor.h"
@@ -49,8 +50,8 @@ namespace furrow::episode {
 
 /// A method and its parameters.
 struct MethodSpec {
-  std::string method = "proposed-2";  ///< replay | conventional-1 | conventional-db | proposed-2 | pastor2009-1 | interp-n
-  int db_size = 0;                    ///< conventional-db: demos in the database; interp-n: 4 or 9
+  std::string method = "proposed-2";  ///< replay, or an id of generalize::method_ids()
+  int db_size = 0;                    ///< for a method that takes one: demos in its database
   bool workspace_guard = false;       ///< clamp every planned sample into the workspace box
   int n_kernels = 50;                 ///< kernels per DoF
   /// "conventional-db/9", "interp-n/4", "proposed-2" (+ "+guard").
@@ -60,15 +61,14 @@ struct MethodSpec {
 /// Throws furrow::Error for an unknown method or a db_size it cannot use.
 void validate(const MethodSpec& spec, const sim::TaskSpec& task);
 
-/// Target ids of the k-demo database: farthest-point sampling on the grid from the middle
-/// target (k = 1 is the middle target, k = 25 the whole grid); among equally far candidates the
-/// lowest id wins. Deterministic.
-std::vector<int> farthest_point_targets(const sim::TaskSpec& task, int k);
+/// The task's target grid, as the methods pick their demonstrations from it.
+generalize::Grid grid_of(const sim::TaskSpec& task);
 
-/// The demonstrations a method uses, by target id: the middle target (conventional-1,
-/// pastor2009-1), the boundary targets (proposed-2), farthest-point sampling (conventional-db),
-/// or the sub-grid of rows and columns {0, 4} (interp-n/4) or {0, 2, 4} (interp-n/9).
+/// The demonstrations a method plans from, by target id (generalize::Method::demos; replay: none
+/// of a database, the target's own recording).
 std::vector<int> database_targets(const sim::TaskSpec& task, const MethodSpec& spec);
+/// How many demonstrations the method needs recorded (DBT, Eq. 11): replay needs every target's.
+int demos_recorded(const sim::TaskSpec& task, const MethodSpec& spec);
 
 /// Whether move `m` of recording `d` starts and ends at poses that do not depend on the target
 /// (a fixed pose to a fixed pose: generalize::Query::fixed).

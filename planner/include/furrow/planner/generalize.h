@@ -2,10 +2,12 @@
 /// \file generalize.h
 /// Generalisation methods: turn fitted demonstrations into a DMP for a new target.
 ///
-/// Each method is one class behind `Method`. A method is given the examples it may use (the
-/// suite decides which demonstrations form its database) and a query, and returns the DMP to
-/// roll out, with the warnings and flags it raised. Examples must be fitted with the method's
-/// own `formulation()`.
+/// Each method is one file in planner/src/methods/ holding one class behind `Method`: its id,
+/// which demonstrations of the task's target grid it plans from (and so how many count toward
+/// DBT, Eq. 11), the database size it accepts, the formulation its examples are fitted with, and
+/// its planning rule. planner/src/methods/registry.cc lists them; it is the only place that
+/// names a method. A method is given the examples it picked (fitted with its `formulation()`)
+/// and a query, and returns the DMP to roll out, with the warnings and flags it raised.
 ///
 /// | id              | examples | rule |
 /// |-----------------|----------|------|
@@ -27,6 +29,7 @@
 /// Targets outside the demonstrated range are extrapolated (never clipped) and flagged.
 
 #include <Eigen/Core>
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -68,6 +71,21 @@ struct Generalization {
   std::vector<int> examples_used;     ///< indices into the examples given
 };
 
+/// A task's demonstration grid, the targets a method picks its demonstrations from: rows x
+/// columns targets, row-major (id = row * columns + column).
+struct Grid {
+  int rows = 0, columns = 0;
+  std::vector<Eigen::VectorXd> targets;  ///< by id
+  int middle = 0;                        ///< the middle target's id
+  std::array<int, 2> boundary{{0, 0}};   ///< the two boundary targets of the paper's method
+  int size() const { return static_cast<int>(targets.size()); }
+};
+
+/// Target ids of a k-demo database: farthest-point sampling on the grid from the middle target
+/// (k = 1 is the middle target, k = size the whole grid); among equally far candidates the
+/// lowest id wins. Deterministic.
+std::vector<int> farthest_point_targets(const Grid& grid, int k);
+
 /// One generalisation method.
 class Method {
  public:
@@ -78,6 +96,20 @@ class Method {
   virtual dmp::Formulation formulation() const = 0;
   /// Number of examples it needs, or 0 for "one or more".
   virtual int examples_required() const = 0;
+
+  /// Whether it plans from a database whose size a suite chooses (`db_size`).
+  virtual bool takes_db_size() const { return false; }
+  /// The database size when none is given (0: the method takes none).
+  virtual int default_db_size() const { return 0; }
+  /// Throws furrow::Error when `db_size` is not one it can use on a grid of `n_targets`.
+  virtual void check_db_size(int db_size, int n_targets) const;
+  /// The label of the method in every file: its id, then "/<db_size>" when it takes one.
+  std::string label(int db_size) const;
+  /// The target ids of the demonstrations it plans from on `grid`.
+  virtual std::vector<int> demos(const Grid& grid, int db_size) const = 0;
+  /// How many demonstrations it needs recorded (DBT, Eq. 11): those it plans from.
+  virtual int demos_recorded(const Grid& grid, int db_size) const { return static_cast<int>(demos(grid, db_size).size()); }
+
   /// Plan for `query`. Throws furrow::Error for a wrong number of examples, mismatched examples
   /// (DoFs, kernels, formulation) or a query of the wrong size.
   virtual Generalization generalize(const std::vector<Example>& examples,
@@ -89,10 +121,14 @@ class Method {
                                                     const Eigen::VectorXd& target) const = 0;
 };
 
-/// The ids make_method accepts.
+/// The ids make_method accepts, in the registry's order.
 std::vector<std::string> method_ids();
 /// A method by id; throws furrow::Error listing the valid ids.
 std::unique_ptr<Method> make_method(const std::string& id);
+/// Whether `id` is a registered method.
+bool is_method(const std::string& id);
+/// The same, shared and made once per id (methods hold no state).
+const Method& method(const std::string& id);
 
 /// Projection weight of `target` on the line from t0 to t2 (0 at t0, 1 at t2), unclipped.
 /// Returns 0 when t0 == t2.

@@ -1,0 +1,57 @@
+#pragma once
+/// \file common.h
+/// What the methods of planner/src/methods/ share: input checks, the single-demonstration
+/// retargeting, quaternion interpolation. Private to planner/.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "furrow/planner/generalize.h"
+
+namespace furrow::generalize::detail {
+
+/// Demo goals closer than this on a DoF count as equal for Eq. (8) [DoF units].
+inline constexpr double kEqualGoalTol = 1e-9;
+/// Interpolation weights this far outside [0, 1] count as extrapolation [-].
+inline constexpr double kRangeTol = 1e-9;
+
+/// A number for a message ("%.6g").
+std::string num(double v);
+
+/// Checks every method shares: example count, formulation, sizes.
+void check_inputs(const Method& method, const std::vector<Example>& examples, const Query& query);
+
+/// True when `target` lies outside the axis-aligned box of the example targets.
+bool outside_demonstrated_range(const std::vector<Example>& examples, const Eigen::VectorXd& t);
+
+/// Single-example retargeting shared by conventional-1, conventional-db and pastor2009-1.
+Generalization retarget(const std::vector<Example>& examples, int chosen, const Query& query);
+
+/// q0 * exp(lambda * log(q2 * conj(q0))): slerp that also extrapolates.
+Eigen::Quaterniond interpolate(const Eigen::Quaterniond& q0, const Eigen::Quaterniond& q2, double lambda);
+
+/// conventional-1 and pastor2009-1: one demonstration, retargeted; they differ only in the
+/// formulation its DMP is fitted with (dmp.h).
+class SingleDemo final : public Method {
+ public:
+  SingleDemo(std::string id, dmp::Formulation formulation) : id_(std::move(id)), formulation_(formulation) {}
+  std::string id() const override { return id_; }
+  dmp::Formulation formulation() const override { return formulation_; }
+  int examples_required() const override { return 1; }
+  std::vector<int> demos(const Grid& grid, int) const override { return {grid.middle}; }
+  Generalization generalize(const std::vector<Example>& examples,
+                            const Query& query) const override {
+    check_inputs(*this, examples, query);
+    return retarget(examples, 0, query);
+  }
+  std::vector<std::pair<int, double>> blend(const std::vector<Example>&, const Eigen::VectorXd&) const override {
+    return {{0, 1.0}};
+  }
+
+ private:
+  std::string id_;
+  dmp::Formulation formulation_;
+};
+
+}  // namespace furrow::generalize::detail
