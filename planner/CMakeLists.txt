@@ -11,6 +11,8 @@ add_library(furrow_planner
   src/methods/proposed_2.cc
   src/methods/pastor2009_1.cc
   src/methods/interp_n.cc
+  src/methods/promp.cc
+  src/methods/contextual_dmp.cc
   src/methods/registry.cc
   src/metrics.cc
   src/stats.cc

@@ -14,3 +14,5 @@ methods:
   - {method: pastor2009-1}
   - {method: interp-n, db_size: 4}
   - {method: interp-n, db_size: 9}
+  - {method: promp, db_size: 9}           # ProMP conditioned on the target (Paraschos 2013): not in the paper
+  - {method: contextual-dmp, db_size: 9}  # DMP parameters regressed on the target (GP): not in the paper

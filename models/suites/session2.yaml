@@ -13,3 +13,5 @@ methods:
   - {method: pastor2009-1}
   - {method: interp-n, db_size: 4}
   - {method: interp-n, db_size: 9}
+  - {method: promp, db_size: 9}
+  - {method: contextual-dmp, db_size: 9}

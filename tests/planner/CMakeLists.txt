@@ -1,6 +1,7 @@
 furrow_add_test(stats_test SOURCES stats_test.cc LIBS furrow_planner)
 furrow_add_test(dmp_test SOURCES dmp_test.cc LIBS furrow_planner)
 furrow_add_test(generalize_test SOURCES generalize_test.cc LIBS furrow_planner)
+furrow_add_test(methods_test SOURCES methods_test.cc LIBS furrow_planner)
 
 # The rollout step must not allocate: build the DMP sources again with Eigen's runtime malloc
 # check and assertions on, so any heap allocation inside step() aborts the test.

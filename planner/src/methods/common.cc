@@ -102,4 +102,46 @@ Eigen::Quaterniond interpolate(const Eigen::Quaterniond& q0, const Eigen::Quater
   return quat::exp(0.5 * lambda * quat::rotation_between(q0, q2)) * q0;
 }
 
+Generalization combine(const std::vector<Example>& examples, const std::vector<std::pair<int, double>>& weights,
+                       const Query& query, const std::string& tau_from) {
+  Generalization out;
+  for (const auto& [e, w] : weights) out.examples_used.push_back(e);
+  const dmp::DmpParams& first = examples[static_cast<size_t>(weights.front().first)].dmp;
+  out.dmp = first;
+  dmp::DmpParams& p = out.dmp;
+  p.weights.setZero();
+  p.tau = 0.0;
+  Eigen::Vector3d r0 = Eigen::Vector3d::Zero(), rg = Eigen::Vector3d::Zero();
+  if (p.has_orientation()) {
+    p.orientation_weights.setZero();
+    p.orientation_e0.setZero();
+  }
+  for (const auto& [e, w] : weights) {
+    const dmp::DmpParams& c = examples[static_cast<size_t>(e)].dmp;
+    p.weights += w * c.weights;
+    p.tau += w * c.tau;
+    if (p.has_orientation()) {
+      p.orientation_weights += w * c.orientation_weights;
+      p.orientation_e0 += w * c.orientation_e0;
+      r0 += w * quat::rotation_between(first.q0, c.q0);
+      rg += w * quat::rotation_between(first.qg, c.qg);
+    }
+  }
+  if (p.has_orientation()) {
+    p.q0 = query.q0 ? *query.q0 : quat::exp(0.5 * r0) * first.q0;
+    p.qg = query.qg ? *query.qg : quat::exp(0.5 * rg) * first.qg;
+  }
+  p.y0 = query.y0;
+  p.g = query.g;
+  if (!(p.tau > 0.0)) throw Error(tau_from + " tau " + num(p.tau) + " s is not positive");
+  return out;
+}
+
+void check_db_size_in(const Method& method, int db_size, int lo, int hi) {
+  if (db_size < lo || db_size > hi) {
+    throw Error(method.id() + ": db_size " + std::to_string(db_size) + " must be in " + std::to_string(lo) + ".." +
+                std::to_string(hi));
+  }
+}
+
 }  // namespace furrow::generalize::detail

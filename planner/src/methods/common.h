@@ -28,6 +28,16 @@ bool outside_demonstrated_range(const std::vector<Example>& examples, const Eige
 /// Single-example retargeting shared by conventional-1, conventional-db and pastor2009-1.
 Generalization retarget(const std::vector<Example>& examples, int chosen, const Query& query);
 
+/// The DMP whose target-dependent parameters are the weighted sum of those of the examples in
+/// `weights` ((index, weight) pairs summing to 1): relative weights, tau, orientation weights and
+/// e0, and q0 and qg by their rotation from the first weighted example's (the query's when it
+/// gives them); y0 and g from the query. `tau_from` names the rule in the error for a tau <= 0.
+Generalization combine(const std::vector<Example>& examples, const std::vector<std::pair<int, double>>& weights,
+                       const Query& query, const std::string& tau_from);
+
+/// Throws furrow::Error unless lo <= db_size <= hi.
+void check_db_size_in(const Method& method, int db_size, int lo, int hi);
+
 /// q0 * exp(lambda * log(q2 * conj(q0))): slerp that also extrapolates.
 Eigen::Quaterniond interpolate(const Eigen::Quaterniond& q0, const Eigen::Quaterniond& q2, double lambda);
 

@@ -21,11 +21,7 @@ class ConventionalDb : public Method {
   int examples_required() const override { return 0; }
   bool takes_db_size() const override { return true; }
   int default_db_size() const override { return 9; }
-  void check_db_size(int db_size, int n_targets) const override {
-    if (db_size < 1 || db_size > n_targets) {
-      throw Error(id() + ": db_size " + std::to_string(db_size) + " must be in 1.." + std::to_string(n_targets));
-    }
-  }
+  void check_db_size(int db_size, int n_targets) const override { check_db_size_in(*this, db_size, 1, n_targets); }
   /// Farthest-point sampling from the middle target (session 1 sweeps db_size 1..25).
   std::vector<int> demos(const Grid& grid, int db_size) const override { return farthest_point_targets(grid, db_size); }
   Generalization generalize(const std::vector<Example>& examples,

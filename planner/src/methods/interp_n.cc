@@ -5,7 +5,6 @@
 #include <algorithm>
 
 #include "furrow/planner/error.h"
-#include "furrow/planner/quaternion.h"
 
 namespace furrow::generalize {
 namespace {
@@ -40,37 +39,10 @@ class InterpN : public Method {
   Generalization generalize(const std::vector<Example>& examples,
                             const Query& query) const override {
     check_inputs(*this, examples, query);
-    Generalization out;
-    const std::vector<std::pair<int, double>> corners = cell(examples, query.target, &out.extrapolated);
-    for (const auto& [e, w] : corners) out.examples_used.push_back(e);
-    const dmp::DmpParams& first = examples[corners.front().first].dmp;
-    out.dmp = first;
-    dmp::DmpParams& p = out.dmp;
-    p.weights.setZero();
-    p.tau = 0.0;
-    Eigen::Vector3d r0 = Eigen::Vector3d::Zero(), rg = Eigen::Vector3d::Zero();
-    if (p.has_orientation()) {
-      p.orientation_weights.setZero();
-      p.orientation_e0.setZero();
-    }
-    for (const auto& [e, w] : corners) {
-      const dmp::DmpParams& c = examples[e].dmp;
-      p.weights += w * c.weights;
-      p.tau += w * c.tau;
-      if (p.has_orientation()) {
-        p.orientation_weights += w * c.orientation_weights;
-        p.orientation_e0 += w * c.orientation_e0;
-        r0 += w * quat::rotation_between(first.q0, c.q0);
-        rg += w * quat::rotation_between(first.qg, c.qg);
-      }
-    }
-    if (p.has_orientation()) {
-      p.q0 = query.q0 ? *query.q0 : quat::exp(0.5 * r0) * first.q0;
-      p.qg = query.qg ? *query.qg : quat::exp(0.5 * rg) * first.qg;
-    }
-    p.y0 = query.y0;
-    p.g = query.g;
-    if (!(p.tau > 0.0)) throw Error(id() + ": interpolated tau " + num(p.tau) + " s is not positive");
+    bool extrapolated = false;
+    const std::vector<std::pair<int, double>> corners = cell(examples, query.target, &extrapolated);
+    Generalization out = combine(examples, corners, query, id() + ": interpolated");
+    out.extrapolated = extrapolated;
     if (out.extrapolated) out.warnings.push_back("target outside the demonstrated grid: extrapolating");
     return out;
   }

@@ -11,7 +11,9 @@
   M(conventional_db)      \
   M(proposed_2)           \
   M(pastor2009_1)         \
-  M(interp_n)
+  M(interp_n)             \
+  M(promp)                \
+  M(contextual_dmp)
 
 namespace furrow::generalize {
 

@@ -16,6 +16,8 @@
 /// | proposed-2      | 2        | relative weights, Eq. (8) per DoF: w(g) = w0 + (w2 - w0)/(g2 - g0) (g - g0) |
 /// | pastor2009-1    | 1        | Hoffmann/Pastor 2009: same weights, new y0 and g, no (g - y0) amplification |
 /// | interp-n        | N (grid) | relative weights, tau and orientation interpolated multilinearly over the demos' target grid |
+/// | promp           | M >= 2   | ProMP (Paraschos 2013): a Gaussian over the demos' parameters and targets, conditioned on the target |
+/// | contextual-dmp  | M >= 2   | the parameters regressed on the target by a Gaussian process (contextual DMPs, Stulp 2013) |
 ///
 /// Weight lambda. Eq. (8) gives every position DoF its own weight
 /// lambda_d = (g_d - g0_d) / (g2_d - g0_d). What has no coordinate of its own (the orientation goal
