@@ -17,11 +17,11 @@ namespace furrow::cli {
 namespace {
 
 struct EpisodeOptions {
-  std::string task, method = "proposed-2", demos, out;
+  std::string task, method = "proposed-2", demos, out, plan;
   int target_id = -1;
   std::vector<double> target;
   int db_size = 0;
-  bool guard = false, json = false, plant = false;
+  bool guard = false, json = false, plant = false, joints = false;
 };
 
 episode::MethodSpec method_spec(const EpisodeOptions& o) {
@@ -66,6 +66,7 @@ void add_episode_commands(CLI::App& app) {
   plan->add_option("--target-id", po->target_id, "Grid target id");
   plan->add_option("--target", po->target, "Target X Y Z [m] (instead of --target-id)")->expected(3);
   plan->add_option("--out", po->out, "Plan CSV (t,x,y,z,qw,qx,qy,qz, then the segment index)")->required();
+  plan->add_flag("--joints", po->joints, "Write the plan on the robot instead: t,<joint names>,segment");
   plan->callback([po] {
     sim::TaskSpec task;
     sim::ModelPtr model;
@@ -83,7 +84,12 @@ void add_episode_commands(CLI::App& app) {
     }
     const episode::TaskPlan p = runner->plan(method_spec(*po), target);
     if (!p.degenerate.empty()) throw Error("plan: " + p.degenerate);
+    if (po->joints && !p.ik_reason.empty()) throw Error("plan --joints: the arm cannot follow the plan: " + p.ik_detail);
     Trajectory out = p.tool;
+    if (po->joints) {
+      out.names = runner->plan_request(target).joint_names;
+      out.values = p.joints;
+    }
     out.names.push_back("segment");
     out.values.conservativeResize(Eigen::NoChange, out.values.cols() + 1);
     for (int k = 0, s = 0; k < out.n_samples(); ++k) {
@@ -107,6 +113,7 @@ void add_episode_commands(CLI::App& app) {
   ep->add_option("--target-id", eo->target_id, "Grid target id")->required();
   ep->add_flag("--json", eo->json, "Print the result as JSON");
   ep->add_flag("--plant", eo->plant, "Session 3: harvesting on the plant scene; --target-id is the fruit (0-4)");
+  ep->add_option("--plan", eo->plan, "Execute and judge this plan file (furrow plan's CSV) instead of planning");
   ep->callback([eo] {
     sim::TaskSpec task;
     sim::ModelPtr model;
@@ -122,6 +129,13 @@ void add_episode_commands(CLI::App& app) {
       r = runner->run_at(method_spec(*eo), fruits[size_t(eo->target_id)], eo->target_id,
                          episode::plant_truth(task, io::load_tiago_chain(), fruits, io::kDefaultDemoSeed)
                              [size_t(eo->target_id)]);
+    } else if (!eo->plan.empty()) {
+      auto runner = make_runner(*eo, task, model);
+      if (eo->target_id >= task.n_targets()) {
+        throw Error("--target-id " + std::to_string(eo->target_id) + " outside 0.." + std::to_string(task.n_targets() - 1));
+      }
+      const sim::Demonstration truth = sim::Demonstrator(task, io::load_tiago_chain()).record_at(task.target(eo->target_id), eo->target_id, io::kDefaultDemoSeed);
+      r = episode::run_plan_file(*runner, eo->plan, task.target(eo->target_id), eo->target_id, truth);
     } else {
       r = make_runner(*eo, task, model)->run(method_spec(*eo), eo->target_id);
     }

@@ -12,6 +12,8 @@
 #include <set>
 #include <tuple>
 
+#include "furrow/experiments/external_method.h"
+#include "furrow/experiments/files.h"
 #include "furrow/kinematics/ik.h"
 #include "furrow/planner/error.h"
 #include "furrow/planner/generalize.h"
@@ -98,7 +100,11 @@ void measure(const sim::TaskSpec& task, const TaskPlan& plan, const sim::Demonst
 
 std::string MethodSpec::label() const {
   std::string l = method;
-  if (generalize::is_method(method)) l = generalize::method(method).label(db_size);
+  if (method == kExternal) {
+    l = name;
+  } else if (generalize::is_method(method)) {
+    l = generalize::method(method).label(db_size);
+  }
   if (workspace_guard) l += "+guard";
   return l;
 }
@@ -106,12 +112,27 @@ std::string MethodSpec::label() const {
 void validate(const MethodSpec& spec, const sim::TaskSpec& task) {
   if (spec.n_kernels < 2) throw Error("kernels " + std::to_string(spec.n_kernels) + " must be >= 2");
   if (spec.method == kReplay) return;
-  if (!generalize::is_method(spec.method)) {
-    std::string ids = kReplay;
-    for (const std::string& id : generalize::method_ids()) ids += ", " + id;
-    throw Error("method: expected one of " + ids + ", got '" + spec.method + "'");
+  if (spec.method != kExternal) {
+    if (!generalize::is_method(spec.method)) {
+      std::string ids = std::string(kReplay) + ", " + kExternal;
+      for (const std::string& id : generalize::method_ids()) ids += ", " + id;
+      throw Error("method: expected one of " + ids + ", got '" + spec.method + "'");
+    }
+    return generalize::method(spec.method).check_db_size(spec.db_size, task.n_targets());
   }
-  generalize::method(spec.method).check_db_size(spec.db_size, task.n_targets());
+  if (!io::is_valid_name(spec.name)) throw Error("external method: name: " + io::name_problem(spec.name));
+  if (spec.name == kReplay || spec.name == kExternal || generalize::is_method(spec.name)) {
+    throw Error("external method: name '" + spec.name + "' is the id of a built-in method");
+  }
+  io::check_external_command(spec.command);
+  if (spec.demos.empty()) throw Error("external method '" + spec.name + "': demos: expected at least one target id");
+  for (int id : spec.demos) {
+    if (id < 0 || id >= task.n_targets()) {
+      throw Error("external method '" + spec.name + "': demos: target id " + std::to_string(id) + " outside the grid 0.." +
+                  std::to_string(task.n_targets() - 1));
+    }
+  }
+  if (!(spec.timeout_s > 0.0)) throw Error("external method '" + spec.name + "': timeout_s must be > 0, got " + num(spec.timeout_s));
 }
 
 generalize::Grid grid_of(const sim::TaskSpec& task) {
@@ -126,11 +147,13 @@ generalize::Grid grid_of(const sim::TaskSpec& task) {
 
 std::vector<int> database_targets(const sim::TaskSpec& task, const MethodSpec& spec) {
   if (spec.method == kReplay) return {};
+  if (spec.method == kExternal) return spec.demos;
   return generalize::method(spec.method).demos(grid_of(task), spec.db_size);
 }
 
 int demos_recorded(const sim::TaskSpec& task, const MethodSpec& spec) {
   if (spec.method == kReplay) return task.n_targets();
+  if (spec.method == kExternal) return static_cast<int>(spec.demos.size());
   return generalize::method(spec.method).demos_recorded(grid_of(task), spec.db_size);
 }
 
@@ -335,6 +358,7 @@ struct EpisodeRunner::Impl {
     validate(spec, task);
     TaskPlan out;
     if (spec.method == kReplay) return replay_plan(target);
+    if (spec.method == kExternal) return external_plan(spec, target);
     const generalize::Method* method = &generalize::method(spec.method);
     out.demos_used = database_targets(task, spec);
     std::vector<const sim::Demonstration*> used;
@@ -460,6 +484,100 @@ struct EpisodeRunner::Impl {
     return out;
   }
 
+  /// An external method's plan (io/external_method.h): its program is given the task, the target
+  /// and the recordings of spec.demos, and its plan is completed as a plan file's.
+  TaskPlan external_plan(const MethodSpec& spec, const Eigen::Vector3d& target) {
+    io::ExternalRequest request = plan_request(target);
+    for (int id : spec.demos) request.demos.push_back(external_demo(id));
+    const io::ExternalPlan answer = io::run_external_method(spec.command, spec.timeout_s, request);
+    TaskPlan out;
+    if (answer.ok) out = plan_from_samples(answer, target, demos[static_cast<size_t>(nearest_of(spec.demos, target))]);
+    out.method_error = answer.error;
+    out.demos_used = spec.demos;
+    return out;
+  }
+
+  /// What every plan of the task at `target` must be: its segments, time step and joints (an
+  /// external method's request, without demonstrations).
+  io::ExternalRequest plan_request(const Eigen::Vector3d& target) const {
+    io::ExternalRequest request;
+    request.task = task.name;
+    request.target = target;
+    for (const sim::SegmentSpec& seg : task.segments) {
+      bool depends = depends_on_target(&seg.end);
+      for (const sim::PoseSpec& v : seg.via) depends = depends || depends_on_target(&v);
+      request.segments.push_back({seg.name, depends});
+    }
+    request.dt = dt();
+    request.joint_names = demos.front().joints.names;
+    return request;
+  }
+
+  /// The files of demonstration `id` for an external method, written once per runner.
+  const io::ExternalDemo& external_demo(int id) {
+    const auto it = external_demos.find(id);
+    if (it != external_demos.end()) return it->second;
+    if (!external_dir) external_dir = std::make_unique<io::PrivateTempFolder>("furrow-demos");
+    const sim::Demonstration* d = &demos[static_cast<size_t>(id)];
+    io::ExternalDemo written = io::write_demo_files(external_dir->path() + "/" + std::to_string(id), {d}, d->joints.names).front();
+    written.target_id = id;
+    written.target = task.target(id);
+    return external_demos.emplace(id, std::move(written)).first->second;
+  }
+
+  /// The id among `ids` whose target is nearest to `target` (the first of equals).
+  int nearest_of(const std::vector<int>& ids, const Eigen::Vector3d& target) const {
+    int best = ids.front();
+    for (int id : ids) {
+      if ((task.target(id) - target).norm() < (task.target(best) - target).norm()) best = id;
+    }
+    return best;
+  }
+
+  /// A plan given as samples at the demonstrations' rate (an external method's, a plan file's):
+  /// a hand path (x, y, z, qw, qx, qy, qz) mapped onto the robot by the arm's IK rule from home,
+  /// or joints executed as given (a sample outside the joint limits fails `joint-limit`). Its
+  /// events and key pose fall at the same phase of their segment as in `reference`.
+  TaskPlan plan_from_samples(const io::ExternalPlan& file, const Eigen::Vector3d& target,
+                             const sim::Demonstration& reference) {
+    const Trajectory& samples = file.plan;
+    const std::vector<int>& segment_end = file.segment_end;
+    TaskPlan p;
+    p.segment_end = segment_end;
+    const auto phase = [&](int sample, size_t s) {
+      const int da = segment_start(reference.segment_end, s), db = reference.segment_end[s];
+      const int pa = segment_start(segment_end, s), pb = segment_end[s];
+      return db == da ? pb : pa + static_cast<int>(std::lround(static_cast<double>(sample - da) / (db - da) * (pb - pa)));
+    };
+    for (const sim::DemoEvent& e : reference.events) p.events.push_back({phase(e.sample, static_cast<size_t>(e.segment)), e.segment, e.name});
+    p.key_sample = phase(reference.key_sample, segment_of_sample(reference, reference.key_sample));
+    p.tool.names = {"x", "y", "z", "qw", "qx", "qy", "qz"};
+    p.tool.t = samples.t;
+    if (!file.joint_space) {
+      p.tool.values = samples.values;
+      map_onto_robot(p, target);
+      return p;
+    }
+    p.joints = samples.values;
+    p.tool.values.resize(samples.values.rows(), 7);
+    Eigen::RowVectorXd previous;
+    for (Eigen::Index k = 0; k < samples.values.rows(); ++k) {
+      const Eigen::VectorXd q = samples.values.row(k).transpose();
+      previous = tool_row(q, previous);
+      p.tool.values.row(k) = previous;
+      for (int j = 0; j < chain.n_joints() && p.ik_reason.empty(); ++j) {
+        if (q(j) < chain.lower_limits()(j) || q(j) > chain.upper_limits()(j)) {
+          p.ik_reason = "joint-limit";
+          p.ik_detail = "joint '" + chain.joints()[j].name + "' is planned at " + num(q(j)) + " at sample " +
+                        std::to_string(k) + ", outside its limits [" + num(chain.lower_limits()(j)) + ", " +
+                        num(chain.upper_limits()(j)) + "]";
+        }
+      }
+    }
+    measure_plan(p);
+    return p;
+  }
+
   /// The target's own recording, as it is.
   TaskPlan replay_plan(const Eigen::Vector3d& target) {
     int id = 0;
@@ -555,7 +673,7 @@ struct EpisodeRunner::Impl {
     const Clock::time_point t0 = Clock::now();
     EpisodeResult r;
     r.task = task.name;
-    r.method = spec.method;
+    r.method = spec.method == kExternal ? spec.name : spec.method;
     r.db_size = spec.db_size;
     r.workspace_guard = spec.workspace_guard;
     r.target_id = target_id;
@@ -587,11 +705,13 @@ struct EpisodeRunner::Impl {
       r.success = reason.empty();
       return true;
     };
+    if (!p.method_error.empty()) return finish("method-error", p.method_error);
     if (!p.degenerate.empty()) return finish("degenerate", p.degenerate);
     measure(task, p, truth, r);
     r.paper_success = p.paper_success;
     r.max_workspace_violation = p.max_workspace_violation;
-    if (!p.paper_success && !spec.workspace_guard) {
+    // the guard clamps a built-in method's hand paths; an external method's plan is as it gave it
+    if (!p.paper_success && !(spec.workspace_guard && spec.method != kExternal)) {
       return finish("workspace", "the plan leaves the workspace box by " + num(p.max_workspace_violation) + " m");
     }
     if (!p.ik_reason.empty()) return finish(p.ik_reason, p.ik_detail);
@@ -681,6 +801,8 @@ struct EpisodeRunner::Impl {
   std::map<std::tuple<int, dmp::Formulation, int>, std::vector<dmp::DmpParams>> fits;  ///< by (demo, formulation, kernels)
   std::shared_ptr<EpisodeCache> cache;  ///< null: every plan is rolled out and executed
   double frame_fps = 0.0;
+  std::unique_ptr<io::PrivateTempFolder> external_dir;  ///< the demonstrations' files for external methods
+  std::map<int, io::ExternalDemo> external_demos;  ///< by target id
 };
 
 EpisodeRunner::EpisodeRunner(const sim::TaskSpec& task, const kinematics::Chain& chain,
@@ -697,18 +819,24 @@ TaskPlan EpisodeRunner::plan(const MethodSpec& spec, const Eigen::Vector3d& targ
   return impl_->plan(spec, target, realised);
 }
 
-void EpisodeRunner::map_onto_robot(TaskPlan& plan, const Eigen::Vector3d& target) { impl_->map_onto_robot(plan, target); }
+TaskPlan EpisodeRunner::plan_from_samples(const io::ExternalPlan& samples, const Eigen::Vector3d& target) {
+  std::vector<int> all(static_cast<size_t>(impl_->task.n_targets()));
+  for (size_t id = 0; id < all.size(); ++id) all[id] = static_cast<int>(id);
+  return impl_->plan_from_samples(samples, target, impl_->demos[static_cast<size_t>(impl_->nearest_of(all, target))]);
+}
 
-EpisodeResult EpisodeRunner::run_plan(const std::string& method, const TaskPlan& plan, const Eigen::Vector3d& target,
+io::ExternalRequest EpisodeRunner::plan_request(const Eigen::Vector3d& target) const { return impl_->plan_request(target); }
+
+EpisodeResult EpisodeRunner::run_plan(const std::string& label, const TaskPlan& plan, const Eigen::Vector3d& target,
                                       int target_id, const sim::Demonstration& truth) {
   EpisodeResult r;
   r.task = impl_->task.name;
-  r.method = method;
+  r.method = label;
   r.target_id = target_id;
   r.target = target;
   r.plan = plan;
   r.ik_ms = plan.ik_ms;
-  impl_->judge_plan(MethodSpec{method, 0, false, 50}, truth, r, true);
+  impl_->judge_plan(MethodSpec(label), truth, r, true);
   return r;
 }
 
@@ -757,6 +885,15 @@ std::vector<sim::Demonstration> plant_truth(const sim::TaskSpec& task, const kin
   return truth;
 }
 
+EpisodeResult run_plan_file(EpisodeRunner& runner, const std::string& path, const Eigen::Vector3d& target,
+                            int target_id, const sim::Demonstration& truth) {
+  const Clock::time_point t0 = Clock::now();
+  const TaskPlan plan = runner.plan_from_samples(io::read_plan_csv(path, runner.plan_request(target)), target);
+  EpisodeResult r = runner.run_plan(kPlanFile, plan, target, target_id, truth);
+  r.total_ms = ms_since(t0);
+  return r;
+}
+
 std::string format_result_table(const EpisodeResult& r) {
   std::string s;
   const auto line = [&](const std::string& k, const std::string& v) {
@@ -764,7 +901,7 @@ std::string format_result_table(const EpisodeResult& r) {
     std::snprintf(buf, sizeof(buf), "  %-24s %s\n", k.c_str(), v.c_str());
     s += buf;
   };
-  MethodSpec spec{r.method, r.db_size, r.workspace_guard, 50};
+  MethodSpec spec(r.method, r.db_size, r.workspace_guard);
   s += r.task + " / " + spec.label() + " / target " + std::to_string(r.target_id) + " (" + num(r.target.x()) +
        ", " + num(r.target.y()) + ", " + num(r.target.z()) + "): " +
        (r.success ? "SUCCESS" : "FAILURE (" + r.reason + ")") + "\n";

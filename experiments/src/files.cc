@@ -6,6 +6,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <functional>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -166,6 +168,34 @@ std::string sha256_hex(const std::string& bytes) {
   std::string out;
   for (unsigned int i = 0; i < n; ++i) out += {hex[md[i] >> 4], hex[md[i] & 15]};
   return out;
+}
+
+PrivateTempFolder::PrivateTempFolder(const std::string& prefix) {
+  const char* env = std::getenv("TMPDIR");
+  std::string base = env && *env ? env : "/tmp";
+  std::error_code ec;
+  if (!fs::path(base).is_absolute()) base = fs::absolute(base, ec).string();
+  std::string name = base + "/" + prefix + "-XXXXXX";
+  if (::mkdtemp(name.data()) == nullptr) {
+    throw Error("TMPDIR: cannot create a temporary folder under '" + printable(base) + "' (" + std::strerror(errno) + ")");
+  }
+  path_ = name;
+}
+
+PrivateTempFolder::~PrivateTempFolder() {
+  std::error_code ec;
+  fs::remove_all(path_, ec);
+  if (!ec) return;
+  // a folder a program made unreadable or unwritable: open it up, then again
+  std::function<void(const fs::path&)> open_up = [&](const fs::path& dir) {
+    ::chmod(dir.c_str(), 0700);
+    std::error_code e;
+    for (fs::directory_iterator it(dir, e), end; !e && it != end; it.increment(e)) {
+      if (it->is_directory(e) && !it->is_symlink(e)) open_up(it->path());
+    }
+  };
+  open_up(path_);
+  fs::remove_all(path_, ec);
 }
 
 }  // namespace furrow::io

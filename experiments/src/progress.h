@@ -42,6 +42,12 @@ class Progress {
     }
   }
 
+  /// A line of its own between the progress lines ("furrow: <text>").
+  void note(const std::string& text) {
+    std::fprintf(stderr, "%sfurrow: %s\n", tty_ ? "\r\033[K" : "", text.c_str());
+    drawn_ = -1e9;  // redraw the bar at the next episode
+  }
+
   double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
 
  private:

@@ -316,12 +316,12 @@ RenderedEpisode render_results_row(const std::string& results_dir, long episode_
     throw Error(where + ": column 'task': '" + io::printable(c[c_task]) + "' is not a task of " + s.source);
   }
   if (!io::is_valid_name(c[c_method])) throw Error(where + ": column 'method': " + io::name_problem(c[c_method]));
-  episode::MethodSpec spec;
-  spec.method = c[c_method];
-  spec.db_size = db_size;
-  spec.workspace_guard = c[c_guard] == "1";
+  episode::MethodSpec spec(c[c_method], db_size, c[c_guard] == "1");
   for (const episode::MethodSpec& m : s.methods) {
-    if (m.method == spec.method) {
+    if (m.method == spec.method || (m.method == episode::kExternal && m.name == spec.method)) {
+      const bool guard = spec.workspace_guard;
+      spec = m.method == episode::kExternal ? m : spec;  // an external method's row names it by its name
+      spec.workspace_guard = guard;
       spec.n_kernels = m.n_kernels;
       break;
     }
@@ -345,53 +345,16 @@ RenderedEpisode render_plan_file(const std::string& plan_csv, const std::string&
                                  const Eigen::Vector3d& target, int target_id, const std::string& out_dir,
                                  const RenderSettings& settings) {
   const sim::TaskSpec task = io::load_task_by_name(task_name);
-  const Trajectory file = io::read_trajectory_csv(plan_csv);
-  const std::vector<std::string> expected = {"x", "y", "z", "qw", "qx", "qy", "qz", "segment"};
-  if (file.names != expected) {
-    throw Error(plan_csv + ": expected the columns t,x,y,z,qw,qx,qy,qz,segment of `furrow plan`");
-  }
-  if (file.n_samples() < 2) throw Error(plan_csv + ": a plan needs at least 2 samples");
-  episode::TaskPlan plan;
-  plan.tool.t = file.t;
-  plan.tool.names = {"x", "y", "z", "qw", "qx", "qy", "qz"};
-  plan.tool.values = file.values.leftCols(7);
-  for (int k = 0; k < file.n_samples(); ++k) {
-    const double seg = file.values(k, 7);
-    if (k + 1 == file.n_samples() || file.values(k + 1, 7) != seg) plan.segment_end.push_back(k);
-  }
-  if (plan.segment_end.size() != task.segments.size()) {
-    throw Error(plan_csv + ": " + std::to_string(plan.segment_end.size()) + " segments, the task " + task.name +
-                " has " + std::to_string(task.segments.size()));
-  }
-  // grasp events from the demonstration nearest the target, at the same phase of each segment
   const kinematics::Chain chain = io::load_tiago_chain();
-  int nearest = 0;
-  for (int id = 1; id < task.n_targets(); ++id) {
-    if ((task.target(id) - target).norm() < (task.target(nearest) - target).norm()) nearest = id;
-  }
-  std::vector<sim::Demonstration> demos = io::record_task_demos(task, chain, io::kDefaultDemoSeed);
-  const sim::Demonstration& demo = demos[static_cast<std::size_t>(nearest)];
-  const sim::Demonstration truth = sim::Demonstrator(task, chain).record_at(target, target_id, io::kDefaultDemoSeed);
-  const auto start = [](const std::vector<int>& ends, std::size_t s) { return s == 0 ? 0 : ends[s - 1]; };
-  for (std::size_t s = 0; s < plan.segment_end.size(); ++s) {
-    const int pa = start(plan.segment_end, s), pb = plan.segment_end[s];
-    const int da = start(demo.segment_end, s), db = demo.segment_end[s];
-    for (const sim::DemoEvent& e : demo.events) {
-      if (e.segment != static_cast<int>(s) || db == da) continue;
-      const double w = static_cast<double>(e.sample - da) / (db - da);
-      plan.events.push_back({pa + static_cast<int>(std::lround(w * (pb - pa))), e.segment, e.name});
-    }
-  }
-  // the episode pipeline of every method: the arm's IK rule, MuJoCo, the judge
   const sim::ModelPtr model = io::load_scene(task.scene);
-  episode::EpisodeRunner runner(task, chain, std::move(demos), model);
+  episode::EpisodeRunner runner(task, chain, io::record_task_demos(task, chain, io::kDefaultDemoSeed), model);
   runner.record_frames(settings.fps > 0.0 ? settings.fps : 10.0);
-  runner.map_onto_robot(plan, target);
-  const episode::EpisodeResult r = runner.run_plan("plan-file", plan, target, target_id, truth);
+  const sim::Demonstration truth = sim::Demonstrator(task, chain).record_at(target, target_id, io::kDefaultDemoSeed);
+  const episode::EpisodeResult r = episode::run_plan_file(runner, plan_csv, target, target_id, truth);
   const std::string title = task.name + " | plan " + fs::path(plan_csv).filename().string() + " | target (" +
                             fixed3(target.x()) + ", " + fixed3(target.y()) + ", " + fixed3(target.z()) + ")";
   RenderedEpisode out = render_result(r, task, model, truth, title, out_dir, settings);
-  out.method = "plan-file";
+  out.method = r.method;
   return out;
 }
 

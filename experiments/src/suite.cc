@@ -50,7 +50,7 @@ std::string row(const Episode& e, const episode::EpisodeResult& r) {
   const auto f = io::format_double;
   const auto b = [](bool v) { return v ? "1" : "0"; };
   std::ostringstream s;
-  s << e.session << ',' << e.task << ',' << e.spec.method << ',' << e.spec.db_size << ',' << b(e.spec.workspace_guard)
+  s << e.session << ',' << e.task << ',' << r.method << ',' << e.spec.db_size << ',' << b(e.spec.workspace_guard)
     << ',' << e.seed << ',' << e.target << ',' << f(r.target.x()) << ',' << f(r.target.y()) << ',' << f(r.target.z())
     << ',' << b(r.success) << ',' << b(r.paper_success) << ',' << r.reason << ',' << f(r.npe) << ',' << f(r.hli)
     << ',' << f(r.key_position_error) << ',' << f(r.key_orientation_error) << ',' << f(r.exec_key_position_error)
@@ -274,14 +274,39 @@ SuiteSpec load_suite(const std::string& name_or_path) {
   const YAML::Node methods = list("methods");
   for (size_t i = 0; i < methods.size(); ++i) {
     const std::string key = "methods[" + std::to_string(i) + "]";
-    r.check_keys(methods[i], key, {"method", "db_size"});
+    const YAML::Node& entry = methods[i];
     episode::MethodSpec m;
-    m.method = r.name(r.child(methods[i], key, "method"), key + ".method");
-    if (methods[i]["db_size"]) {
-      m.db_size = r.integer(methods[i]["db_size"], key + ".db_size");
+    m.method = r.name(r.child(entry, key, "method"), key + ".method");
+    if (m.method == episode::kExternal) {
+      r.check_keys(entry, key, {"method", "name", "command", "demos", "timeout_s"});
+      m.name = r.name(r.child(entry, key, "name"), key + ".name");
+      const YAML::Node command = r.child(entry, key, "command");
+      if (!command.IsSequence() || command.size() == 0) r.fail(command, key + ".command", "expected a list: the program, then its arguments");
+      for (size_t a = 0; a < command.size(); ++a) m.command.push_back(r.string(command[a], key + ".command[" + std::to_string(a) + "]"));
+      const YAML::Node demos = r.child(entry, key, "demos");
+      if (!demos.IsSequence() || demos.size() == 0) r.fail(demos, key + ".demos", "expected a non-empty list of target ids");
+      for (size_t d = 0; d < demos.size(); ++d) {
+        const std::string at = key + ".demos[" + std::to_string(d) + "]";
+        m.demos.push_back(r.integer(demos[d], at));
+        if (m.demos.back() < 0 || m.demos.back() >= n_targets) {
+          r.fail(demos[d], at, "expected a target id in 0.." + std::to_string(n_targets - 1) + ", got " + demos[d].Scalar());
+        }
+        unique(m.demos, demos[d], at);
+      }
+      if (entry["timeout_s"]) {
+        m.timeout_s = r.number(entry["timeout_s"], key + ".timeout_s");
+        if (!(m.timeout_s > 0.0 && m.timeout_s <= 3600.0)) {
+          r.fail(entry["timeout_s"], key + ".timeout_s", "expected seconds in (0, 3600], got " + entry["timeout_s"].Scalar());
+        }
+      }
+    } else {
+      r.check_keys(entry, key, {"method", "db_size"});
+    }
+    if (entry["db_size"]) {
+      m.db_size = r.integer(entry["db_size"], key + ".db_size");
       if (m.db_size < 1 || m.db_size > n_targets) {
-        r.fail(methods[i]["db_size"], key + ".db_size",
-               "expected 1.." + std::to_string(n_targets) + " demonstrations, got " + methods[i]["db_size"].Scalar());
+        r.fail(entry["db_size"], key + ".db_size",
+               "expected 1.." + std::to_string(n_targets) + " demonstrations, got " + entry["db_size"].Scalar());
       }
     }
     if (m.method == "conventional-db" && m.db_size == 0 &&
@@ -289,12 +314,15 @@ SuiteSpec load_suite(const std::string& name_or_path) {
       r.fail(methods[i], key, "conventional-db without db_size takes M_i from session 1, which the suite does not run");
     }
     try {
-      if (!(m.method == "conventional-db" && m.db_size == 0)) episode::validate(m, sim::TaskSpec{});
+      sim::TaskSpec on_grid;  // the suite's grid
+      on_grid.rows = s.grid.rows;
+      on_grid.columns = s.grid.columns;
+      if (!(m.method == "conventional-db" && m.db_size == 0)) episode::validate(m, on_grid);
     } catch (const Error& e) {
       r.fail(methods[i], key, e.what());
     }
     for (const episode::MethodSpec& other : s.methods) {
-      if (other.method == m.method && other.db_size == m.db_size) r.fail(methods[i], key, "'" + m.label() + "' is listed twice");
+      if (other.label() == m.label()) r.fail(methods[i], key, "'" + m.label() + "' is listed twice");
     }
     s.methods.push_back(m);
   }
@@ -363,7 +391,7 @@ std::vector<Episode> enumerate(const SuiteSpec& suite) {
           if (session == 3 && task != "harvesting") continue;  // the plant: harvesting only
           std::vector<episode::MethodSpec> specs;
           if (session == 1) {
-            for (int k = 1; k <= suite.n_targets(); ++k) specs.push_back({"conventional-db", k, guard, 50});
+            for (int k = 1; k <= suite.n_targets(); ++k) specs.emplace_back("conventional-db", k, guard);
           } else {
             for (episode::MethodSpec m : suite.methods) {
               // session 2 derives conventional-db at M_i from session 1; session 3 skips it
@@ -540,7 +568,7 @@ class Settings {
           for (int id : s->used.at(seed)) {
             const sim::Demonstration& d = own[size_t(id)];
             const Eigen::Vector3d at = s->fruits.empty() ? s->task.target(d.target_id) : s->fruits[size_t(d.target_id)];
-            const episode::EpisodeResult r = runner.run_at({episode::kReplay, 0, false, 50}, at, d.target_id, d);
+            const episode::EpisodeResult r = runner.run_at(episode::MethodSpec(episode::kReplay), at, d.target_id, d);
             if (!r.success) throw Error(sim::not_clean(s->task, d, seed, {r.reason, r.detail}, r.execution));
           }
         } catch (const std::exception& e) {
@@ -610,7 +638,7 @@ std::string render_selected(const SuiteSpec& suite, const std::vector<detail::Ro
   std::vector<Episode> chosen;
   for (size_t i : selected) {
     const detail::Row& r = rows[i];
-    chosen.push_back({r.session, r.task, episode::MethodSpec{r.method, r.db_size, r.guard, 50}, r.seed, r.target});
+    chosen.push_back({r.session, r.task, detail::spec_of(r, suite), r.seed, r.target});
   }
   const kinematics::Chain chain = io::load_tiago_chain();
   Settings settings(suite, chain);
@@ -714,6 +742,7 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
   else writer.emplace(journal_path, journal::Header{fp.hash, fp.parts, shard});
   const int timings = io::open_for_append(io::path_under(o.out, "timings.csv"));
   std::mutex io_mutex;
+  std::set<std::string> method_errors;  // methods whose first method-error was said (under io_mutex)
   std::atomic<size_t> next{0};
   RunStats stats;
   std::string failure;
@@ -758,6 +787,10 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
         done[i] = text;
         if (::write(timings, times, size_t(length)) != length) {
           // timings are not results: a lost line costs nothing but that episode's timing
+        }
+        if (r.reason == "method-error" && method_errors.insert(e.spec.label()).second) {
+          // the first per method: episodes.csv has the reason, the program's own words are here
+          progress.note(e.spec.label() + " (" + e.task + ", target " + std::to_string(e.target) + "): method-error: " + r.detail);
         }
         ++stats.ran;
         stats.failed += !r.success;

@@ -36,14 +36,6 @@ nlohmann::json moments(const std::vector<double>& v) {
   return {{"mean", v.empty() ? NAN : stats::mean(v)}, {"sd", v.size() < 2 ? NAN : stats::standard_deviation(v)}};
 }
 
-/// The method of a row: the method and database size it gives.
-episode::MethodSpec spec_of(const Row& r, const SuiteSpec&) {
-  episode::MethodSpec spec;
-  spec.method = r.method;
-  spec.db_size = r.db_size;
-  return spec;
-}
-
 /// M_i per (task, seed, guard): the smallest session-1 database with SR > 90 % (every target
 /// if none).
 std::map<std::tuple<std::string, std::uint64_t, bool>, int> m_i_of(const std::vector<Row>& rows, int n_targets) {
@@ -102,6 +94,16 @@ nlohmann::json pairwise_wilcoxon(const std::vector<const Row*>& rows, double Row
 }
 
 }  // namespace
+
+episode::MethodSpec spec_of(const Row& r, const SuiteSpec& suite) {
+  for (episode::MethodSpec m : suite.methods) {
+    if (m.method == episode::kExternal && m.name == r.method) {
+      m.workspace_guard = r.guard;
+      return m;
+    }
+  }
+  return episode::MethodSpec(r.method, r.db_size, r.guard);
+}
 
 std::string Row::label() const { return label_of(method, db_size, guard); }
 

@@ -44,6 +44,10 @@ Results summarize(const SuiteSpec& suite, const std::map<long, std::string>& jou
 /// position DoF its displacement |g - y0|, its range a and a / |g - y0| (summary.json "eq7").
 nlohmann::json amplification(const SuiteSpec& suite);
 
+/// The method of a row, with the guard setting: the suite's entry it came from (an external
+/// method's row names it by its name), or the built-in method and database size it gives.
+episode::MethodSpec spec_of(const Row& r, const SuiteSpec& suite);
+
 /// report.md: furrow's figures beside the paper's, with the plots it links (names in `plots`)
 /// and the renders' index (a path relative to the report; "" if none).
 std::string report_markdown(const SuiteSpec& suite, const nlohmann::json& summary,

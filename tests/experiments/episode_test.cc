@@ -223,5 +223,41 @@ TEST(EpisodeCli, RunsAnEpisodeAsTableAndJsonAndRejectsBadInput) {
   EXPECT_EQ(run_furrow("episode --task weeding --method proposed-2 --target-id 0").exit_code, 2);
 }
 
+/// The fields of an episode's JSON that its plan decides: all but the method's label, the demos
+/// it names and the time spent.
+nlohmann::json judged_fields(nlohmann::json j) {
+  for (const char* key : {"method", "demos_used", "time_ms"}) j.erase(key);
+  return j;
+}
+
+// One pipeline: a plan written to a file and run with --plan (furrow render --plan runs the same
+// function) is judged as the episode that planned it. Replay's joints executed as a file give
+// every number of the replay episode; a Cartesian plan file gives the same outcome in both
+// commands that read it.
+TEST(PlanFile, IsJudgedAsTheEpisodeThatPlannedIt) {
+  testing::ScratchDir dir;
+  const std::string joints = dir.file("replay_joints.csv");
+  ASSERT_EQ(run_furrow("plan --task seeding --method replay --target-id 0 --joints --out " + joints).exit_code, 0);
+  const auto planned = run_furrow("episode --task seeding --method replay --target-id 0 --json");
+  const auto from_file = run_furrow("episode --task seeding --plan " + joints + " --target-id 0 --json");
+  ASSERT_EQ(planned.exit_code, 0) << planned.output;
+  ASSERT_EQ(from_file.exit_code, 0) << from_file.output;
+  EXPECT_EQ(judged_fields(nlohmann::json::parse(from_file.output)), judged_fields(nlohmann::json::parse(planned.output)));
+
+  const std::string tool = dir.file("proposed_tool.csv");
+  ASSERT_EQ(run_furrow("plan --task digging --method proposed-2 --target-id 0 --out " + tool).exit_code, 0);
+  const auto episode = run_furrow("episode --task digging --plan " + tool + " --target-id 0 --json");
+  ASSERT_EQ(episode.exit_code, 0) << episode.output;
+  const nlohmann::json j = nlohmann::json::parse(episode.output);
+  const auto render = run_furrow("render --plan " + tool + " --task digging --target-id 0 --fps 0.5 --out " + dir.file("r"));
+  ASSERT_EQ(render.exit_code, 0) << render.output;
+  const std::string verdict = j.at("success").get<bool>() ? "success" : "FAILED (" + j.at("reason").get<std::string>() + "): " + j.at("detail").get<std::string>();
+  EXPECT_NE(render.output.find(verdict), std::string::npos) << "episode --plan: " << verdict << "\nrender --plan: " << render.output;
+
+  EXPECT_EQ(run_furrow("episode --task digging --plan " + joints + " --target-id 0").exit_code, 2)
+      << "seeding's plan has other segments than digging";
+  EXPECT_EQ(run_furrow("episode --task digging --plan " + dir.file("missing.csv") + " --target-id 0").exit_code, 2);
+}
+
 }  // namespace
 }  // namespace furrow::episode

@@ -119,7 +119,7 @@ TEST(Replay, CollidingImportedJointsAreAnEpisodeFailureWithItsReason) {
   const sim::ModelPtr model = sim::load_model(task.scene);
   episode::EpisodeRunner runner(task, chain, demos, model);
   episode::EpisodeResult r;
-  ASSERT_NO_THROW(r = runner.run({episode::kReplay, 0, false, 50}, task.middle_target));
+  ASSERT_NO_THROW(r = runner.run(episode::MethodSpec(episode::kReplay), task.middle_target));
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.reason, "collision") << r.detail;
   EXPECT_FALSE(r.contact.empty());

@@ -5,6 +5,7 @@
 
 #include <csignal>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "furrow/experiments/csv.h"
@@ -293,6 +294,65 @@ void expect_bad_suite(const std::string& yaml, const std::string& fragment) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find(fragment), std::string::npos) << fragment << " in " << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir.file("out/episodes.csv")));
+}
+
+// A method in Python beside the built-in ones: examples/methods/nearest_demo.py replays the
+// nearest listed demonstration, so at a listed demonstration's own target its row is replay's row
+// in every column but the method's name (two code paths: the recording executed in-process, and
+// its joints through REQUEST.json, a Python program and PLAN.csv). A program that fails gives
+// method-error rows, and the suite goes on.
+TEST(Suite, AnExternalMethodRunsBesideTheBuiltInOnesAndItsFailuresAreEpisodes) {
+  const ScratchDir dir;
+  const std::string script = std::string(FURROW_SOURCE_DIR) + "/examples/methods/nearest_demo.py";
+  const std::string failing = dir.write("failing.py", "import sys\nsys.exit('no plan today')\n");
+  const std::string suite = dir.write("ext.yaml", "suite: ext\nsessions: [2]\ntasks: [seeding]\ntargets: [0, 12]\n"
+                                                  "demo_seeds: [1]\nworkspace_guard: [false]\nmethods:\n"
+                                                  "  - {method: replay}\n"
+                                                  "  - {method: external, name: nearest, command: [python3, " + script +
+                                                  "], demos: [0, 12, 24]}\n"
+                                                  "  - {method: external, name: broken, command: [python3, " + failing +
+                                                  "], demos: [0], timeout_s: 10}\n");
+  const auto r = run_furrow("run " + suite + " --out " + dir.file("out"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // the first method-error of each method is said, with the program's last stderr line
+  const size_t said = r.output.find("furrow: broken (seeding, target ");
+  ASSERT_NE(said, std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("): method-error: 'python3' exited with status 1 (stderr: no plan today)\n", said),
+            r.output.find(')', said)) << r.output;
+  EXPECT_EQ(r.output.find("furrow: broken (", said + 1), std::string::npos) << "said once: " << r.output;
+  const std::vector<std::string> rows = io::split(read_file(dir.file("out/episodes.csv")), '\n');
+  std::map<std::string, std::map<std::string, std::string>> by_method;  // method -> target -> the row without its method
+  for (size_t i = 1; i < rows.size(); ++i) {
+    std::vector<std::string> cells = io::split(rows[i], ',');
+    if (cells.size() < 7) continue;
+    const std::string method = cells[2], target = cells[6];
+    cells[2].clear();
+    std::string rest;
+    for (const std::string& c : cells) rest += c + ",";
+    by_method[method][target] = rest;
+  }
+  ASSERT_EQ(by_method["nearest"].size(), 2u);
+  for (const auto& [target, row] : by_method["replay"]) EXPECT_EQ(by_method["nearest"][target], row) << "target " << target;
+  ASSERT_EQ(by_method["broken"].size(), 2u);
+  for (const auto& [target, row] : by_method["broken"]) EXPECT_NE(row.find(",method-error,"), std::string::npos) << row;
+  // DBT counts the demonstrations it was given (5 minutes each by default)
+  const nlohmann::json summary = nlohmann::json::parse(read_file(dir.file("out/summary.json")));
+  EXPECT_EQ(summary.at("sessions").at("2").at("seeding").at("nearest").at("dbt_minutes"), 3 * 5.0);
+  EXPECT_EQ(summary.at("sessions").at("2").at("seeding").at("broken").at("dbt_minutes"), 1 * 5.0);
+}
+
+TEST(SuiteBadInput, AnExternalMethodWithAMissingCommandOrDemosOffTheGrid) {
+  const std::string base = kTinySuite;
+  expect_bad_suite(base + "  - {method: external, name: x, command: [no-such-program-here], demos: [0]}\n",
+                   "command: 'no-such-program-here' not found");
+  expect_bad_suite(base + "  - {method: external, name: x, command: [python3], demos: [25]}\n",
+                   "expected a target id in 0..24, got 25");
+  expect_bad_suite(base + "  - {method: external, name: proposed-2, command: [python3], demos: [0]}\n",
+                   "is the id of a built-in method");
+  expect_bad_suite(base + "  - {method: external, name: x, command: [python3], demos: [0], shell: yes}\n",
+                   "unknown key");
+  expect_bad_suite(base + "  - {method: promp, db_size: 1}\n", "promp: db_size 1 must be in 2..25");
+  expect_bad_suite(base + "  - {method: nearest}\n", "expected one of replay, external, conventional-1");
 }
 
 TEST(SuiteBadInput, UnknownKeyMissingTaskEmptyTargetsAndTooManyDemos) {

@@ -293,7 +293,7 @@ TEST(PlantTest, ReplayHarvestsEveryFruitForEverySeed) {
   for (std::uint64_t seed : kSeeds) {
     episode::EpisodeRunner runner(p.task, p.chain, io::record_task_demos(p.task, p.chain, seed), p.model);
     for (int f = 0; f < episode::kPlantFruits; ++f) {
-      const episode::EpisodeResult r = runner.run_at(episode::MethodSpec{episode::kReplay, 0, false, 50},
+      const episode::EpisodeResult r = runner.run_at(episode::MethodSpec(episode::kReplay),
                                                      p.fruits[std::size_t(f)], f, p.truth.at(seed)[std::size_t(f)]);
       EXPECT_TRUE(r.success) << "seed " << seed << ", fruit " << f << ": " << r.reason << ": " << r.detail;
     }

@@ -23,6 +23,7 @@
 /// `replay` executes the target's own recorded joints as they are: the ceiling of every method.
 ///
 /// Success, paper Sec. IV.B.1 and DESIGN.md, first failure wins:
+///   method-error an external method gave no plan, or a malformed one (its stderr's last line)
 ///   degenerate   a conventional fit is undefined (a demo DoF with g == y0)
 ///   workspace    a planned sample outside the task's workspace box (the paper's own rule,
 ///                reported alone as paper_success)
@@ -38,6 +39,7 @@
 #include <string>
 #include <vector>
 
+#include "furrow/experiments/external_method.h"
 #include "furrow/kinematics/chain.h"
 #include "furrow/planner/dmp.h"
 #include "furrow/planner/generalize.h"
@@ -48,24 +50,37 @@
 
 namespace furrow::episode {
 
+/// The id of a method run by a program of the researcher's (io/external_method.h, docs/methods.md).
+inline constexpr const char* kExternal = "external";
+
 /// A method and its parameters.
 struct MethodSpec {
-  std::string method = "proposed-2";  ///< replay, or an id of generalize::method_ids()
+  MethodSpec() = default;
+  /// A method by id, with its database size and the guard setting (kernels: the default).
+  MethodSpec(std::string id, int db = 0, bool guard = false) : method(std::move(id)), db_size(db), workspace_guard(guard) {}
+
+  std::string method = "proposed-2";  ///< replay, external, or an id of generalize::method_ids()
   int db_size = 0;                    ///< for a method that takes one: demos in its database
   bool workspace_guard = false;       ///< clamp every planned sample into the workspace box
   int n_kernels = 50;                 ///< kernels per DoF
-  /// "conventional-db/9", "interp-n/4", "proposed-2" (+ "+guard").
+  // external methods only
+  std::string name;                   ///< its label in every file
+  std::vector<std::string> command;   ///< the program and its first arguments (argv, no shell)
+  std::vector<int> demos;             ///< the target ids of the demonstrations it is given
+  double timeout_s = 30.0;            ///< longest run per episode [s]
+  /// "conventional-db/9", "interp-n/4", "proposed-2", an external method's name (+ "+guard").
   std::string label() const;
 };
 
-/// Throws furrow::Error for an unknown method or a db_size it cannot use.
+/// Throws furrow::Error for an unknown method, a db_size it cannot use, or an external method
+/// whose name is not a valid label, whose command is not found, or whose demos lie off the grid.
 void validate(const MethodSpec& spec, const sim::TaskSpec& task);
 
 /// The task's target grid, as the methods pick their demonstrations from it.
 generalize::Grid grid_of(const sim::TaskSpec& task);
 
-/// The demonstrations a method plans from, by target id (generalize::Method::demos; replay: none
-/// of a database, the target's own recording).
+/// The demonstrations a method plans from, by target id (generalize::Method::demos; an external
+/// method's `demos`; replay: none of the database, the target's own recording).
 std::vector<int> database_targets(const sim::TaskSpec& task, const MethodSpec& spec);
 /// How many demonstrations the method needs recorded (DBT, Eq. 11): replay needs every target's.
 int demos_recorded(const sim::TaskSpec& task, const MethodSpec& spec);
@@ -89,6 +104,7 @@ struct TaskPlan {
   std::vector<int> demos_used;      ///< target ids
   std::vector<std::string> warnings;
   bool extrapolated = false;
+  std::string method_error;         ///< why an external method gave no plan, "" if it gave one
   std::string degenerate;           ///< why a conventional fit is undefined, "" if it is not
   double max_workspace_violation = 0.0;  ///< before the guard [m]
   bool paper_success = false;       ///< every sample inside the workspace box, before the guard
@@ -161,13 +177,18 @@ class EpisodeRunner {
   /// method's own reproduction error).
   TaskPlan plan(const MethodSpec& spec, const Eigen::Vector3d& target, const sim::Demonstration* realised = nullptr);
 
-  /// Maps a Cartesian plan (`plan.tool`, with its segments and events) onto the robot, as plan()
-  /// does every hand path: `furrow render --plan` executes a plan from a file this way.
-  void map_onto_robot(TaskPlan& plan, const Eigen::Vector3d& target);
+  /// A plan given as samples at the demonstrations' rate, a plan file's or an external method's
+  /// (io::read_plan_csv): a hand path mapped onto the robot by the same IK rule as every
+  /// method's, or joints executed as given; the grasp events and the key pose at the same phase
+  /// of each segment as in the recording nearest to `target`.
+  TaskPlan plan_from_samples(const io::ExternalPlan& samples, const Eigen::Vector3d& target);
+  /// What a plan of the task at `target` must be (io::read_plan_csv): segments, step, joints.
+  io::ExternalRequest plan_request(const Eigen::Vector3d& target) const;
 
   /// Executes and judges a plan already made, as run() does (the plan's workspace and IK
-  /// verdicts first): `truth` is the recording at the target (NPE and key errors).
-  EpisodeResult run_plan(const std::string& method, const TaskPlan& plan, const Eigen::Vector3d& target,
+  /// verdicts first): `truth` is the recording at the target (NPE and key errors). `label`
+  /// names the method in the result.
+  EpisodeResult run_plan(const std::string& label, const TaskPlan& plan, const Eigen::Vector3d& target,
                          int target_id, const sim::Demonstration& truth);
 
   /// Plans, maps onto the robot, executes and judges the episode at grid target `target_id`.
@@ -214,6 +235,16 @@ std::vector<sim::Demonstration> plant_truth(const sim::TaskSpec& task, const kin
 /// NPE (Eq. 9, mean over segments, each plan segment resampled onto the recording's), HLI
 /// (Eq. 10) and the key-pose errors of `plan` against the recording `demo`, into `r`.
 void measure(const sim::TaskSpec& task, const TaskPlan& plan, const sim::Demonstration& demo, EpisodeResult& r);
+
+/// The method label of an episode run from a plan file.
+inline constexpr const char* kPlanFile = "plan-file";
+/// A plan file (`furrow plan --out`: t,x,y,z,qw,qx,qy,qz,segment, or with --joints
+/// t,<joint names>,segment) read and checked (io::read_plan_csv), completed by
+/// EpisodeRunner::plan_from_samples and judged as every episode (EpisodeRunner::run_plan), at
+/// `target` (`target_id` labels it; `truth`: the recording there). `furrow episode --plan` and
+/// `furrow render --plan` both run this.
+EpisodeResult run_plan_file(EpisodeRunner& runner, const std::string& path, const Eigen::Vector3d& target,
+                            int target_id, const sim::Demonstration& truth);
 
 /// One-line summary, and a readable multi-line table of every metric.
 std::string format_result_table(const EpisodeResult& r);

@@ -59,4 +59,19 @@ std::string read_text(const std::string& path);
 /// SHA-256 of `bytes`, as 64 lowercase hex digits.
 std::string sha256_hex(const std::string& bytes);
 
+/// A fresh private folder (mode 0700, mkdtemp) under $TMPDIR (else /tmp), removed with all it
+/// holds when this goes, even what a program put there unreadable.
+class PrivateTempFolder {
+ public:
+  /// \throws furrow::Error when no folder can be made; `prefix` starts its name.
+  explicit PrivateTempFolder(const std::string& prefix);
+  ~PrivateTempFolder();
+  PrivateTempFolder(const PrivateTempFolder&) = delete;
+  PrivateTempFolder& operator=(const PrivateTempFolder&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
 }  // namespace furrow::io

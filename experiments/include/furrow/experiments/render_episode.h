@@ -137,11 +137,10 @@ std::vector<std::size_t> select_for_render(RenderPolicy policy, const std::vecto
 RenderedEpisode render_results_row(const std::string& results_dir, long episode_id, const std::string& renders_dir,
                                    const RenderSettings& settings);
 
-/// `furrow render --plan plan.csv --task T`: executes a plan written by `furrow plan` (t,x,y,z,
-/// qw,qx,qy,qz,segment) at `target` and renders it into out_dir. The joint plan comes from IK
-/// warm-started from home, its posture and grasp events from the demonstration (default seed)
-/// whose target is nearest. Judged as an executed episode (unstable, collision, tracking, goal);
-/// no workspace rule, since a plan file has no method. \throws furrow::Error on a bad file.
+/// `furrow render --plan plan.csv --task T`: a plan written by `furrow plan` (t,x,y,z,qw,qx,qy,
+/// qz,segment, or t,<joint names>,segment) run at `target` by episode::run_plan_file, the same
+/// pipeline as `furrow episode --plan` and an external method's plan (the demonstrations of the
+/// default seed), and rendered into out_dir. \throws furrow::Error on a bad file.
 RenderedEpisode render_plan_file(const std::string& plan_csv, const std::string& task_name,
                                  const Eigen::Vector3d& target, int target_id, const std::string& out_dir,
                                  const RenderSettings& settings);
