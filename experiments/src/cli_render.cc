@@ -16,6 +16,7 @@ struct RenderOptions {
   int target_id = -1;
   std::vector<double> target;
   render::RenderSettings settings;
+  bool allow_external = false;
 };
 
 void report(const render::RenderedEpisode& r) {
@@ -41,6 +42,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--out", o->out,
                   "Output: with --results the renders root (default renders/<suite>); with --plan the episode "
                   "folder (default renders/plan/<plan name>)");
+  cmd->add_flag("--allow-external", o->allow_external, "With --results: run the program of an external method's row");
   cmd->add_option("--camera", o->settings.camera, "Camera of the scene: front, side, top, back (default front)");
   cmd->add_option("--fps", o->settings.fps, "Frames per second of simulated time")->capture_default_str();
   cmd->add_option("--render-quality", o->settings.quality, "fast | quality")->capture_default_str();
@@ -48,6 +50,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--height", o->settings.height, "Height [px] (at most offheight, 480)")->capture_default_str();
   cmd->callback([o] {
     sim::parse_render_quality(o->settings.quality);  // bad values are input errors, before any work
+    episode::allow_external_methods(o->allow_external);
     if (!(o->settings.fps > 0.0)) throw Error("--fps: expected a positive number");
     if (!o->results.empty() == !o->plan.empty()) throw Error("render: give either --results DIR --episode ID or --plan FILE --task T");
     if (!o->results.empty()) {

@@ -64,7 +64,7 @@ void add_run_command(CLI::App& app) {
     std::string suite = "paper", out, shard = "1/1", render, quality = "fast", camera;
     int jobs = 0;
     std::vector<std::string> seeds;
-    bool resume = false, update_baseline = false, force = false;
+    bool resume = false, update_baseline = false, force = false, allow_external = false;
   };
   auto o = std::make_shared<RunArgs>();
   CLI::App* run = app.add_subcommand("run", "Run a suite of episodes (models/suites/*.yaml; default: paper)");
@@ -78,10 +78,19 @@ void add_run_command(CLI::App& app) {
   run->add_option("--render", o->render, "none | failures | sample | all (default: the suite's render key)");
   run->add_option("--render-quality", o->quality, "fast (no shadows, no MSAA) | quality")->capture_default_str();
   run->add_option("--camera", o->camera, "A camera of the scenes (front, side, top; default: the task's)");
+  run->add_flag("--allow-external", o->allow_external,
+                "Run the programs the suite's external methods name (a suite is data until you say so)");
   run->add_flag("--update-baseline", o->update_baseline,
                 "Rewrite tests/baselines/<suite>.json from this run's success rates");
   run->callback([o, run] {
     suite::SuiteSpec spec = suite::load_suite(o->suite);
+    for (const episode::MethodSpec& m : spec.methods) {
+      if (m.method == episode::kExternal && !o->allow_external) {
+        throw Error(spec.source + ": external method '" + m.name + "' runs the program '" + io::printable(m.command.front()) +
+                    "': a suite's programs run only with --allow-external (read the suite first)");
+      }
+    }
+    episode::allow_external_methods(o->allow_external);
     if (!o->seeds.empty()) spec.demo_seeds = parse_seeds(o->seeds);
     suite::RunOptions ro;
     if (run->count("--out") && o->out.empty()) throw Error("--out: expected a folder, got ''");

@@ -1,5 +1,6 @@
 #include "furrow/experiments/episode.h"
 
+#include <atomic>
 #include <cctype>
 #include <chrono>
 #include <cmath>
@@ -97,6 +98,13 @@ void measure(const sim::TaskSpec& task, const TaskPlan& plan, const sim::Demonst
   r.key_orientation_error = quat::angle_between(pq, dq);
 }
 
+
+namespace {
+std::atomic<bool> external_allowed{false};
+}  // namespace
+
+void allow_external_methods(bool allowed) { external_allowed = allowed; }
+bool external_methods_allowed() { return external_allowed; }
 
 std::string MethodSpec::label() const {
   std::string l = method;
@@ -487,6 +495,10 @@ struct EpisodeRunner::Impl {
   /// An external method's plan (io/external_method.h): its program is given the task, the target
   /// and the recordings of spec.demos, and its plan is completed as a plan file's.
   TaskPlan external_plan(const MethodSpec& spec, const Eigen::Vector3d& target) {
+    if (!external_methods_allowed()) {
+      throw Error("external method '" + spec.name + "' runs '" + io::printable(spec.command.front()) +
+                  "': furrow runs a suite's own programs only with --allow-external");
+    }
     io::ExternalRequest request = plan_request(target);
     for (int id : spec.demos) request.demos.push_back(external_demo(id));
     const io::ExternalPlan answer = io::run_external_method(spec.command, spec.timeout_s, request);

@@ -668,7 +668,9 @@ std::vector<std::string> write_plots(const SuiteSpec& suite, const Results& resu
   for (const Row& r : results.rows) {
     if (r.session != 2 || r.task != name || r.guard != guard || r.seed != seed || r.target != far) continue;
     if (!seen.insert(r.label()).second) continue;
-    const episode::TaskPlan plan = runner.plan(spec_of(r, suite), task.target(far));
+    const episode::MethodSpec spec = spec_of(r, suite);
+    if (spec.method == episode::kExternal) continue;  // a report runs no program
+    const episode::TaskPlan plan = runner.plan(spec, task.target(far));
     if (plan.degenerate.empty()) plans.emplace_back(r.label(), plan.tool);
   }
   draw("plots/fig11_" + name + "_tool_xyz.png", fig11_script(suite, task, far, plans, demos[size_t(far)].tool));

@@ -312,7 +312,13 @@ TEST(Suite, AnExternalMethodRunsBesideTheBuiltInOnesAndItsFailuresAreEpisodes) {
                                                   "], demos: [0, 12, 24]}\n"
                                                   "  - {method: external, name: broken, command: [python3, " + failing +
                                                   "], demos: [0], timeout_s: 10}\n");
-  const auto r = run_furrow("run " + suite + " --out " + dir.file("out"));
+  // a suite's programs run only with the user's consent: without it, exit 2 before anything is written
+  const auto refused = run_furrow("run " + suite + " --out " + dir.file("refused"));
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("external method 'nearest' runs the program 'python3': a suite's programs run only with "
+                                "--allow-external"), std::string::npos) << refused.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("refused")));
+  const auto r = run_furrow("run " + suite + " --allow-external --out " + dir.file("out"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   // the first method-error of each method is said, with the program's last stderr line
   const size_t said = r.output.find("furrow: broken (seeding, target ");

@@ -53,6 +53,12 @@ namespace furrow::episode {
 /// The id of a method run by a program of the researcher's (io/external_method.h, docs/methods.md).
 inline constexpr const char* kExternal = "external";
 
+/// Whether external methods may run in this process (default: no). A suite is data that may come
+/// from anywhere, and an external method runs a program it names: only the user's explicit
+/// consent (`--allow-external`) lets it run; without it, planning one throws furrow::Error.
+void allow_external_methods(bool allowed);
+bool external_methods_allowed();
+
 /// A method and its parameters.
 struct MethodSpec {
   MethodSpec() = default;
