@@ -685,7 +685,7 @@ struct EpisodeRunner::Impl {
     const Clock::time_point t0 = Clock::now();
     EpisodeResult r;
     r.task = task.name;
-    r.method = spec.method == kExternal ? spec.name : spec.method;
+    r.method = spec.column();
     r.db_size = spec.db_size;
     r.workspace_guard = spec.workspace_guard;
     r.target_id = target_id;

@@ -50,7 +50,7 @@ std::string row(const Episode& e, const episode::EpisodeResult& r) {
   const auto f = io::format_double;
   const auto b = [](bool v) { return v ? "1" : "0"; };
   std::ostringstream s;
-  s << e.session << ',' << e.task << ',' << r.method << ',' << e.spec.db_size << ',' << b(e.spec.workspace_guard)
+  s << e.session << ',' << e.task << ',' << e.spec.column() << ',' << e.spec.db_size << ',' << b(e.spec.workspace_guard)
     << ',' << e.seed << ',' << e.target << ',' << f(r.target.x()) << ',' << f(r.target.y()) << ',' << f(r.target.z())
     << ',' << b(r.success) << ',' << b(r.paper_success) << ',' << r.reason << ',' << f(r.npe) << ',' << f(r.hli)
     << ',' << f(r.key_position_error) << ',' << f(r.key_orientation_error) << ',' << f(r.exec_key_position_error)
@@ -132,7 +132,7 @@ journal::RowCheck row_check(const std::vector<Episode>& episodes, long first, lo
     }
     const detail::Row r = detail::parse_row(text, where);
     const Episode& e = episodes[size_t(i)];
-    if (r.session != e.session || r.task != e.task || r.method != e.spec.method || r.db_size != e.spec.db_size ||
+    if (r.session != e.session || r.task != e.task || r.method != e.spec.column() || r.db_size != e.spec.db_size ||
         r.guard != e.spec.workspace_guard || r.seed != e.seed || r.target != e.target) {
       throw Error(where + ": the row is not the suite's episode " + std::to_string(i) + " (session " +
                   std::to_string(e.session) + ", " + e.task + ", " + e.spec.label() + ", seed " +

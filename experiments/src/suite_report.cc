@@ -535,10 +535,12 @@ std::string fig10_script(const SuiteSpec& suite, const sim::TaskSpec& task, cons
                          bool guard) {
   std::map<std::string, std::map<int, double>> npe;  // label -> target -> NPE (first seed)
   std::vector<std::string> methods;
+  std::map<std::string, episode::MethodSpec> spec;  // label -> the method
   for (const Row& r : rows) {
     if (r.session != 2 || r.task != task.name || r.guard != guard || r.seed != suite.demo_seeds.front()) continue;
     if (!npe.count(r.label())) methods.push_back(r.label());
     npe[r.label()][r.target] = r.npe;
+    spec.emplace(r.label(), spec_of(r, suite));
   }
   if (methods.empty()) return "";
   std::map<std::string, double> largest;
@@ -559,15 +561,7 @@ std::string fig10_script(const SuiteSpec& suite, const sim::TaskSpec& task, cons
     << "]\nset size ratio -1\nset xrange [-0.5:" << task.columns - 0.5 << "]\nset yrange [-0.5:" << task.rows - 0.5
     << "]\nset xtics 1\nset ytics 1\nset xlabel 'grid column'\nset ylabel 'grid row'\nunset key\n";
   for (const std::string& label : methods) {
-    episode::MethodSpec spec;
-    spec.method = base_method(label);
-    const size_t slash = label.find('/');
-    spec.db_size = slash == std::string::npos ? 0 : std::stoi(label.substr(slash + 1));
-    std::vector<int> demos;
-    try {
-      demos = episode::database_targets(task, spec);
-    } catch (const Error&) {
-    }
+    const std::vector<int> demos = episode::database_targets(task, spec.at(label));
     s << "$g << EOD\n";
     for (int r = 0; r < task.rows; ++r) {
       for (int c = 0; c < task.columns; ++c) {

@@ -341,6 +341,9 @@ TEST(Suite, AnExternalMethodRunsBesideTheBuiltInOnesAndItsFailuresAreEpisodes) {
   for (const auto& [target, row] : by_method["replay"]) EXPECT_EQ(by_method["nearest"][target], row) << "target " << target;
   ASSERT_EQ(by_method["broken"].size(), 2u);
   for (const auto& [target, row] : by_method["broken"]) EXPECT_NE(row.find(",method-error,"), std::string::npos) << row;
+  // the journal's rows are the suite's episodes: the report is written again (and runs no program)
+  const auto report = run_furrow("report " + dir.file("out"));
+  EXPECT_EQ(report.exit_code, 0) << report.output;
   // DBT counts the demonstrations it was given (5 minutes each by default)
   const nlohmann::json summary = nlohmann::json::parse(read_file(dir.file("out/summary.json")));
   EXPECT_EQ(summary.at("sessions").at("2").at("seeding").at("nearest").at("dbt_minutes"), 3 * 5.0);

@@ -76,6 +76,8 @@ struct MethodSpec {
   double timeout_s = 30.0;            ///< longest run per episode [s]
   /// "conventional-db/9", "interp-n/4", "proposed-2", an external method's name (+ "+guard").
   std::string label() const;
+  /// Its `method` column in episodes.csv: the id, or an external method's name.
+  const std::string& column() const { return method == kExternal ? name : method; }
 };
 
 /// Throws furrow::Error for an unknown method, a db_size it cannot use, or an external method
