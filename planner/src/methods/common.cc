@@ -144,4 +144,29 @@ void check_db_size_in(const Method& method, int db_size, int lo, int hi) {
   }
 }
 
+Generalization WeightedDatabase::generalize(const std::vector<Example>& examples, const Query& query) const {
+  check_inputs(*this, examples, query);
+  Generalization out = combine(examples, blend(examples, query.target), query, id() + ": " + rule());
+  out.extrapolated = outside_demonstrated_range(examples, query.target);
+  if (out.extrapolated) out.warnings.push_back("target outside the demonstrated range: extrapolating");
+  return out;
+}
+
+std::vector<std::pair<int, double>> WeightedDatabase::blend(const std::vector<Example>& examples,
+                                                            const Eigen::VectorXd& target) const {
+  const Eigen::Index n = static_cast<Eigen::Index>(examples.size());
+  if (n < 2) throw Error(id() + ": needs at least 2 demonstrations, got " + std::to_string(n));
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (examples[static_cast<size_t>(i)].target.size() != target.size()) {
+      throw Error(id() + ": target of demonstration " + std::to_string(i) + " has " +
+                  std::to_string(examples[static_cast<size_t>(i)].target.size()) + " coordinates, expected " +
+                  std::to_string(target.size()));
+    }
+  }
+  const Eigen::VectorXd w = weights(examples, target);
+  std::vector<std::pair<int, double>> out;
+  for (Eigen::Index i = 0; i < w.size(); ++i) out.push_back({static_cast<int>(i), w(i)});
+  return out;
+}
+
 }  // namespace furrow::generalize::detail

@@ -64,4 +64,26 @@ class SingleDemo final : public Method {
   dmp::Formulation formulation_;
 };
 
+/// A method that plans from a database of farthest-point samples (as conventional-db: M from 2
+/// to the grid's size, 9 by default) as the weighted sum of its examples' relative-formulation
+/// parameters (combine), with weights that depend on the target alone: the subclass says which.
+class WeightedDatabase : public Method {
+ public:
+  dmp::Formulation formulation() const override { return dmp::Formulation::kRelative; }
+  int examples_required() const override { return 0; }
+  bool takes_db_size() const override { return true; }
+  int default_db_size() const override { return 9; }
+  void check_db_size(int db_size, int n_targets) const override { check_db_size_in(*this, db_size, 2, n_targets); }
+  std::vector<int> demos(const Grid& grid, int db_size) const override { return farthest_point_targets(grid, db_size); }
+  Generalization generalize(const std::vector<Example>& examples, const Query& query) const override;
+  std::vector<std::pair<int, double>> blend(const std::vector<Example>& examples,
+                                            const Eigen::VectorXd& target) const override;
+
+ protected:
+  /// The example weights at `target`, summing to 1.
+  virtual Eigen::VectorXd weights(const std::vector<Example>& examples, const Eigen::VectorXd& target) const = 0;
+  /// How the rule makes its parameters, for messages ("conditioned", "regressed").
+  virtual std::string rule() const = 0;
+};
+
 }  // namespace furrow::generalize::detail

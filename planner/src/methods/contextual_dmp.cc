@@ -42,36 +42,12 @@ constexpr double kNugget = 1e-6;
 /// scale can be read from them (same tolerance as interp-n's grid lines).
 constexpr double kCoincidentTol = 1e-6;
 
-class ContextualDmp : public Method {
+class ContextualDmp final : public WeightedDatabase {
  public:
   std::string id() const override { return "contextual-dmp"; }
-  dmp::Formulation formulation() const override { return dmp::Formulation::kRelative; }
-  int examples_required() const override { return 0; }
-  bool takes_db_size() const override { return true; }
-  int default_db_size() const override { return 9; }
-  void check_db_size(int db_size, int n_targets) const override { check_db_size_in(*this, db_size, 2, n_targets); }
-  /// The same database as conventional-db: farthest-point sampling from the middle target.
-  std::vector<int> demos(const Grid& grid, int db_size) const override { return farthest_point_targets(grid, db_size); }
 
-  Generalization generalize(const std::vector<Example>& examples,
-                            const Query& query) const override {
-    check_inputs(*this, examples, query);
-    Generalization out = combine(examples, blend(examples, query.target), query, id() + ": regressed");
-    out.extrapolated = outside_demonstrated_range(examples, query.target);
-    if (out.extrapolated) {
-      out.warnings.push_back("target outside the demonstrated range: extrapolating (towards the database mean)");
-    }
-    return out;
-  }
-  std::vector<std::pair<int, double>> blend(const std::vector<Example>& examples,
-                                            const Eigen::VectorXd& target) const override {
-    const Eigen::VectorXd w = weights(examples, target);
-    std::vector<std::pair<int, double>> out;
-    for (Eigen::Index i = 0; i < w.size(); ++i) out.push_back({static_cast<int>(i), w(i)});
-    return out;
-  }
-
- private:
+ protected:
+  std::string rule() const override { return "regressed"; }
   /// The kernel's length scale l [m]: the median distance from an example's target to its
   /// nearest other one (the upper median for an even count), i.e. the database's spacing (a grid's
   /// step). Neighbouring demos then correlate by exp(-1/2) = 0.61: a shorter l sags to the mean
@@ -94,16 +70,8 @@ class ContextualDmp : public Method {
   }
 
   /// w(t) of the file comment.
-  Eigen::VectorXd weights(const std::vector<Example>& examples, const Eigen::VectorXd& target) const {
+  Eigen::VectorXd weights(const std::vector<Example>& examples, const Eigen::VectorXd& target) const override {
     const Eigen::Index n = static_cast<Eigen::Index>(examples.size());
-    if (n < 2) throw Error(id() + ": needs at least 2 demonstrations, got " + std::to_string(n));
-    for (Eigen::Index i = 0; i < n; ++i) {
-      if (examples[i].target.size() != target.size()) {
-        throw Error(id() + ": target of demonstration " + std::to_string(i) + " has " +
-                    std::to_string(examples[i].target.size()) + " coordinates, expected " +
-                    std::to_string(target.size()));
-      }
-    }
     const double l = length_scale(examples);
     const auto kernel = [l](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
       return std::exp(-(a - b).squaredNorm() / (2.0 * l * l));
