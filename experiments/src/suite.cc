@@ -275,6 +275,7 @@ SuiteSpec load_suite(const std::string& name_or_path) {
   for (size_t i = 0; i < methods.size(); ++i) {
     const std::string key = "methods[" + std::to_string(i) + "]";
     const YAML::Node& entry = methods[i];
+    r.check_keys(entry, key, {"method", "db_size", "name", "command", "demos", "timeout_s"});  // a map first
     episode::MethodSpec m;
     m.method = r.name(r.child(entry, key, "method"), key + ".method");
     if (m.method == episode::kExternal) {

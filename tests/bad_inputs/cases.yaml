@@ -263,6 +263,11 @@ cases:
   input: suite/malformed_yaml.yaml
   args: run {in}/suite/malformed_yaml.yaml --out {out}/results
   expect: ["malformed_yaml.yaml:", "malformed YAML"]
+- name: suite_method_entry_not_a_map
+  kind: suite
+  input: suite/method_not_a_map.yaml
+  args: run {in}/suite/method_not_a_map.yaml --out {out}/results
+  expect: ["method_not_a_map.yaml:11", "key 'methods[2]'", "expected a map"]
 - name: suite_no_methods
   kind: suite
   input: suite/missing_methods.yaml
