@@ -19,14 +19,14 @@
 #include "furrow/planner/error.h"
 
 namespace furrow::io {
-namespace {
-
 std::string trim(const std::string& s) {
   const char* ws = " \t\r\n";
   const size_t a = s.find_first_not_of(ws);
   if (a == std::string::npos) return "";
   return s.substr(a, s.find_last_not_of(ws) - a + 1);
 }
+
+namespace {
 
 std::vector<std::string> csv_cells(const std::string& line) {
   std::vector<std::string> cells;

@@ -32,13 +32,6 @@ const std::vector<std::string> kToolColumns = {"x", "y", "z", "qw", "qx", "qy", 
 constexpr const char* kPlanFile = "PLAN.csv";
 constexpr size_t kMaxQuotedHeader = 200;
 
-std::string trim(const std::string& s) {
-  const char* ws = " \t\r\n";
-  const size_t a = s.find_first_not_of(ws);
-  if (a == std::string::npos) return "";
-  return s.substr(a, s.find_last_not_of(ws) - a + 1);
-}
-
 std::string join(const std::vector<std::string>& items, const std::string& sep) {
   std::string out;
   for (size_t i = 0; i < items.size(); ++i) out += (i ? sep : "") + items[i];

@@ -36,6 +36,9 @@ void write_file_atomically(const std::string& path, const std::string& text, boo
 /// system cannot even look up (a name too long, a component that is a file).
 bool path_exists(const std::string& path);
 
+/// `s` without leading and trailing spaces, tabs, CRs and LFs.
+std::string trim(const std::string& s);
+
 /// The pieces of `s` between the separators `sep` (a trailing separator adds no empty piece).
 std::vector<std::string> split(const std::string& s, char sep);
 
