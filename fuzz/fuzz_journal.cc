@@ -1,14 +1,18 @@
-// Fuzzes the journal reader (journal::parse with the runner's row parser: --resume, merge and
+// Fuzzes the journal reader (journal::parse with the episodes.csv row parser: --resume, merge and
 // report read journal.csv this way). A journal it accepts must read back the same after being
-// written again line by line.
+// written again line by line, and a row it accepts must read back the same once formatted.
 #include "furrow/experiments/journal.h"
 #include "fuzz_input.h"
-#include "suite_results.h"
+#include "furrow/experiments/episode_row.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   const furrow::journal::RowCheck rows = [](long, const std::string& row, const std::string& where) {
-    furrow::suite::detail::parse_row(row, where);
+    const std::string once = furrow::episode::format_row(furrow::episode::parse_row(row, where));
+    if (furrow::episode::format_row(furrow::episode::parse_row(once, where)) != once) {
+      std::fprintf(stderr, "fuzz: a row did not read back as formatted\n");
+      std::abort();
+    }
   };
   furrow::fuzz::expect_only_furrow_errors([&] {
     const furrow::journal::Contents c = furrow::journal::parse(text, "journal.csv", rows);

@@ -242,20 +242,23 @@ RenderPolicy parse_render_policy(const std::string& name) {
   throw Error("--render '" + name + "': expected none, failures, sample or all");
 }
 
-std::vector<std::size_t> select_for_render(RenderPolicy policy, const std::vector<RenderCandidate>& rows) {
+std::vector<std::size_t> select_for_render(RenderPolicy policy, const std::vector<episode::EpisodeRow>& rows) {
   std::vector<std::size_t> out;
-  const bool unguarded = std::any_of(rows.begin(), rows.end(), [](const RenderCandidate& r) { return !r.guard; });
-  std::set<std::tuple<std::string, std::string, std::string>> seen;  // (task, method, reason)
+  const bool unguarded =
+      std::any_of(rows.begin(), rows.end(), [](const episode::EpisodeRow& r) { return !r.workspace_guard; });
+  // (task, method, database size, guard, reason)
+  std::set<std::tuple<std::string, std::string, int, bool, std::string>> seen;
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    const RenderCandidate& r = rows[i];
+    const episode::EpisodeRow& r = rows[i];
     bool take = false;
     switch (policy) {
       case RenderPolicy::kNone: break;
       case RenderPolicy::kFailures: take = !r.success; break;
       case RenderPolicy::kAll: take = true; break;
       case RenderPolicy::kSample:
-        if (r.guard && unguarded) break;
-        take = r.session == 3 || (r.session == 2 && seen.insert({r.task, r.method, r.reason}).second);
+        if (r.workspace_guard && unguarded) break;
+        take = r.session == 3 ||
+               (r.session == 2 && seen.insert({r.task, r.method, r.db_size, r.workspace_guard, r.reason}).second);
         break;
     }
     if (take) out.push_back(i);
@@ -271,73 +274,46 @@ RenderedEpisode render_results_row(const std::string& results_dir, long episode_
   std::ifstream in(csv_path);
   if (!in) throw Error(csv_path + ": cannot open (give --results the folder `furrow run --out` wrote)");
   std::string line;
-  std::getline(in, line);
-  // columns by name (the header is suite::csv_header(); only these columns are read)
-  const std::vector<std::string> header = io::split(line, ',');
-  const auto column = [&](const std::string& name) {
-    const auto it = std::find(header.begin(), header.end(), name);
-    if (it == header.end()) throw Error(csv_path + ":1: no column '" + name + "' (not an episodes.csv of furrow run)");
-    return static_cast<std::size_t>(it - header.begin());
-  };
-  const std::size_t c_session = column("session"), c_task = column("task"), c_method = column("method"),
-                    c_db = column("db_size"), c_guard = column("workspace_guard"), c_seed = column("demo_seed"),
-                    c_target = column("target_id");
+  if (!std::getline(in, line) || line != episode::csv_header()) {
+    throw Error(csv_path + ":1: not the header of an episodes.csv of furrow run");
+  }
   long index = -1;
-  std::string row;
+  std::string text;
   while (std::getline(in, line)) {
     if (line.empty()) continue;
     if (++index == episode_id) {
-      row = line;
+      text = line;
       break;
     }
   }
-  if (episode_id < 0 || row.empty()) {
+  if (episode_id < 0 || text.empty()) {
     throw Error(csv_path + ": no episode " + std::to_string(episode_id) + " (ids are 0-based rows, 0.." +
                 std::to_string(index) + ")");
   }
-  const std::vector<std::string> c = io::split(row, ',');
   const std::string where = csv_path + ":" + std::to_string(episode_id + 2);
-  if (c.size() != header.size()) throw Error(where + ": " + std::to_string(c.size()) + " cells, the header has " +
-                                             std::to_string(header.size()));
-  int session = 0, db_size = 0, target_id = 0;
-  std::uint64_t seed = 0;
-  try {
-    session = std::stoi(c[c_session]);
-    db_size = std::stoi(c[c_db]);
-    seed = std::stoull(c[c_seed]);
-    target_id = std::stoi(c[c_target]);
-  } catch (const std::exception&) {
-    throw Error(where + ": malformed row '" + row + "'");
-  }
-  if (session == 3) throw Error(where + ": session 3 episodes (the plant) cannot be re-rendered by furrow render yet");
+  const episode::EpisodeRow row = episode::parse_row(text, where);
+  if (row.session == 3) throw Error(where + ": session 3 episodes (the plant) cannot be re-rendered by furrow render yet");
   const suite::SuiteSpec s = suite::load_suite((fs::path(results_dir) / "suite.yaml").string());
   // the row names a task and a method of that suite, never a file of its own
-  if (std::find(s.tasks.begin(), s.tasks.end(), c[c_task]) == s.tasks.end()) {
-    throw Error(where + ": column 'task': '" + io::printable(c[c_task]) + "' is not a task of " + s.source);
+  if (std::find(s.tasks.begin(), s.tasks.end(), row.task) == s.tasks.end()) {
+    throw Error(where + ": column 'task': '" + io::printable(row.task) + "' is not a task of " + s.source);
   }
-  if (!io::is_valid_name(c[c_method])) throw Error(where + ": column 'method': " + io::name_problem(c[c_method]));
-  episode::MethodSpec spec(c[c_method], db_size, c[c_guard] == "1");
-  for (const episode::MethodSpec& m : s.methods) {
-    if (m.method == spec.method || (m.method == episode::kExternal && m.name == spec.method)) {
-      const bool guard = spec.workspace_guard;
-      spec = m.method == episode::kExternal ? m : spec;  // an external method's row names it by its name
-      spec.workspace_guard = guard;
-      spec.n_kernels = m.n_kernels;
-      break;
-    }
-  }
-  const sim::TaskSpec task = suite::suite_task(c[c_task], s);  // on the suite's grid
+  if (!io::is_valid_name(row.method)) throw Error(where + ": column 'method': " + io::name_problem(row.method));
+  const episode::MethodSpec spec = suite::method_of(row, s);
+  const sim::TaskSpec task = suite::suite_task(row.task, s);  // on the suite's grid
   const kinematics::Chain chain = io::load_tiago_chain();
-  std::vector<sim::Demonstration> demos = io::record_task_demos(task, chain, seed);
+  std::vector<sim::Demonstration> demos = io::record_task_demos(task, chain, row.demo_seed);
   const sim::ModelPtr model = io::load_scene(task.scene);
-  if (target_id < 0 || target_id >= task.n_targets()) throw Error(where + ": target_id " + std::to_string(target_id) + " outside the grid");
-  const sim::Demonstration truth = demos.at(static_cast<std::size_t>(target_id));
+  if (row.target_id < 0 || row.target_id >= task.n_targets()) {
+    throw Error(where + ": column 'target_id': " + std::to_string(row.target_id) + " is outside the grid");
+  }
+  const sim::Demonstration truth = demos.at(static_cast<std::size_t>(row.target_id));
   episode::EpisodeRunner runner(task, chain, std::move(demos), model);
   const std::string root = renders_dir.empty() ? (fs::path("renders") / s.name).string() : renders_dir;
-  RenderedEpisode r = render_episode(runner, task, model, spec, target_id, truth, "",
-                                     episode_dir(root, task.name, spec, target_id, seed), settings);
-  r.session = session;
-  r.seed = seed;
+  RenderedEpisode r = render_episode(runner, task, model, spec, row.target_id, truth, "",
+                                     episode_dir(root, task.name, spec, row.target_id, row.demo_seed), settings);
+  r.session = row.session;
+  r.seed = row.demo_seed;
   return r;
 }
 

@@ -28,6 +28,7 @@
 
 #include "furrow/experiments/csv.h"
 #include "furrow/experiments/demos.h"
+#include "furrow/experiments/episode_row.h"
 #include "furrow/experiments/files.h"
 #include "furrow/experiments/journal.h"
 #include "furrow/experiments/model_check.h"
@@ -46,18 +47,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+/// The episode's line of episodes.csv.
 std::string row(const Episode& e, const episode::EpisodeResult& r) {
-  const auto f = io::format_double;
-  const auto b = [](bool v) { return v ? "1" : "0"; };
-  std::ostringstream s;
-  s << e.session << ',' << e.task << ',' << e.spec.column() << ',' << e.spec.db_size << ',' << b(e.spec.workspace_guard)
-    << ',' << e.seed << ',' << e.target << ',' << f(r.target.x()) << ',' << f(r.target.y()) << ',' << f(r.target.z())
-    << ',' << b(r.success) << ',' << b(r.paper_success) << ',' << r.reason << ',' << f(r.npe) << ',' << f(r.hli)
-    << ',' << f(r.key_position_error) << ',' << f(r.key_orientation_error) << ',' << f(r.exec_key_position_error)
-    << ',' << f(r.exec_key_orientation_error) << ',' << f(r.max_workspace_violation) << ','
-    << f(r.max_tracking_error) << ',' << r.n_collisions << ',' << b(r.extrapolated) << ',' << r.n_warnings << ','
-    << f(r.max_joint_speed_ratio) << ',' << r.contact;
-  return s.str();
+  return episode::format_row(episode::make_row(e.session, e.spec, e.seed, r));
 }
 
 /// The checkout's git revision, or "unknown" (git started with an argv, never a shell).
@@ -130,10 +122,10 @@ journal::RowCheck row_check(const std::vector<Episode>& episodes, long first, lo
                   (last - first == long(episodes.size()) ? "the suite's " : "this shard's ") + std::to_string(first) +
                   ".." + std::to_string(last - 1));
     }
-    const detail::Row r = detail::parse_row(text, where);
+    const episode::EpisodeRow r = episode::parse_row(text, where);
     const Episode& e = episodes[size_t(i)];
     if (r.session != e.session || r.task != e.task || r.method != e.spec.column() || r.db_size != e.spec.db_size ||
-        r.guard != e.spec.workspace_guard || r.seed != e.seed || r.target != e.target) {
+        r.workspace_guard != e.spec.workspace_guard || r.demo_seed != e.seed || r.target_id != e.target) {
       throw Error(where + ": the row is not the suite's episode " + std::to_string(i) + " (session " +
                   std::to_string(e.session) + ", " + e.task + ", " + e.spec.label() + ", seed " +
                   std::to_string(e.seed) + ", target " + std::to_string(e.target) + ")");
@@ -184,11 +176,15 @@ void check_identity(const journal::Header& h, const Fingerprint& fp, const std::
 
 }  // namespace
 
-std::string csv_header() {
-  return "session,task,method,db_size,workspace_guard,demo_seed,target_id,target_x,target_y,target_z,"
-         "success,paper_success,reason,npe,hli,key_position_error,key_orientation_error,"
-         "exec_key_position_error,exec_key_orientation_error,max_workspace_violation,max_tracking_error,n_collisions,extrapolated,n_warnings,"
-         "max_joint_speed_ratio,contact";
+episode::MethodSpec method_of(const episode::EpisodeRow& row, const SuiteSpec& suite) {
+  for (episode::MethodSpec m : suite.methods) {
+    if (m.column() == row.method) {
+      m.db_size = row.db_size;
+      m.workspace_guard = row.workspace_guard;
+      return m;
+    }
+  }
+  return episode::MethodSpec(row.method, row.db_size, row.workspace_guard);
 }
 
 SuiteSpec load_suite(const std::string& name_or_path) {
@@ -477,8 +473,8 @@ detail::Results write_results(const SuiteSpec& suite, const std::map<long, std::
                               const std::string& out, const std::string& renders_dir) {
   detail::Results results = detail::summarize(suite, journal);
   results.summary["eq7"] = detail::amplification(suite);
-  std::string csv = csv_header() + "\n";
-  for (const detail::Row& r : results.rows) csv += r.text + "\n";
+  std::string csv = episode::csv_header() + "\n";
+  for (const detail::Row& r : results.rows) csv += episode::format_row(r) + "\n";
   io::write_file_atomically(out + "/episodes.csv", csv);
   io::write_file_atomically(out + "/summary.json", results.summary.dump(2) + "\n");
   const std::vector<std::string> plots = detail::write_plots(suite, results, out);
@@ -630,16 +626,12 @@ class Settings {
 /// ("" when nothing was rendered). Without GL: a warning, and no more rendering.
 std::string render_selected(const SuiteSpec& suite, const std::vector<detail::Row>& rows, const RunOptions& o,
                             int jobs) {
-  std::vector<render::RenderCandidate> candidates;
-  for (const detail::Row& r : rows) {
-    candidates.push_back({r.session, r.task, r.label(), r.target, r.success, r.reason, r.guard});
-  }
-  const std::vector<size_t> selected = render::select_for_render(render::parse_render_policy(o.render), candidates);
+  const std::vector<size_t> selected = render::select_for_render(render::parse_render_policy(o.render), rows);
   if (selected.empty()) return "";
   std::vector<Episode> chosen;
   for (size_t i : selected) {
     const detail::Row& r = rows[i];
-    chosen.push_back({r.session, r.task, detail::spec_of(r, suite), r.seed, r.target});
+    chosen.push_back({r.session, r.task, method_of(r, suite), r.demo_seed, r.target_id});
   }
   const kinematics::Chain chain = io::load_tiago_chain();
   Settings settings(suite, chain);

@@ -537,10 +537,10 @@ std::string fig10_script(const SuiteSpec& suite, const sim::TaskSpec& task, cons
   std::vector<std::string> methods;
   std::map<std::string, episode::MethodSpec> spec;  // label -> the method
   for (const Row& r : rows) {
-    if (r.session != 2 || r.task != task.name || r.guard != guard || r.seed != suite.demo_seeds.front()) continue;
-    if (!npe.count(r.label())) methods.push_back(r.label());
-    npe[r.label()][r.target] = r.npe;
-    spec.emplace(r.label(), spec_of(r, suite));
+    if (r.session != 2 || r.task != task.name || r.workspace_guard != guard || r.demo_seed != suite.demo_seeds.front()) continue;
+    if (!npe.count(label_of(r))) methods.push_back(label_of(r));
+    npe[label_of(r)][r.target_id] = r.npe;
+    spec.emplace(label_of(r), method_of(r, suite));
   }
   if (methods.empty()) return "";
   std::map<std::string, double> largest;
@@ -660,12 +660,12 @@ std::vector<std::string> write_plots(const SuiteSpec& suite, const Results& resu
   std::vector<std::pair<std::string, Trajectory>> plans;
   std::set<std::string> seen;
   for (const Row& r : results.rows) {
-    if (r.session != 2 || r.task != name || r.guard != guard || r.seed != seed || r.target != far) continue;
-    if (!seen.insert(r.label()).second) continue;
-    const episode::MethodSpec spec = spec_of(r, suite);
+    if (r.session != 2 || r.task != name || r.workspace_guard != guard || r.demo_seed != seed || r.target_id != far) continue;
+    if (!seen.insert(label_of(r)).second) continue;
+    const episode::MethodSpec spec = method_of(r, suite);
     if (spec.method == episode::kExternal) continue;  // a report runs no program
     const episode::TaskPlan plan = runner.plan(spec, task.target(far));
-    if (plan.degenerate.empty()) plans.emplace_back(r.label(), plan.tool);
+    if (plan.degenerate.empty()) plans.emplace_back(label_of(r), plan.tool);
   }
   draw("plots/fig11_" + name + "_tool_xyz.png", fig11_script(suite, task, far, plans, demos[size_t(far)].tool));
   return written;

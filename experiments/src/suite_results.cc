@@ -42,7 +42,7 @@ std::map<std::tuple<std::string, std::uint64_t, bool>, int> m_i_of(const std::ve
   std::map<std::tuple<std::string, std::uint64_t, bool>, std::map<int, std::pair<int, int>>> by_k;
   for (const Row& r : rows) {
     if (r.session != 1) continue;
-    auto& [n, ok] = by_k[std::make_tuple(r.task, r.seed, r.guard)][r.db_size];
+    auto& [n, ok] = by_k[std::make_tuple(r.task, r.demo_seed, r.workspace_guard)][r.db_size];
     ++n;
     ok += r.success;
   }
@@ -66,7 +66,7 @@ nlohmann::json pairwise_wilcoxon(const std::vector<const Row*>& rows, double Row
   std::map<std::string, std::map<std::pair<std::uint64_t, int>, double>> by_method;
   for (const Row* r : rows) {
     // the replay's indices are zero by construction: nothing to compare
-    if (r->method != episode::kReplay) by_method[label_of(r->method, r->db_size, false)][{r->seed, r->target}] = (*r).*index;
+    if (r->method != episode::kReplay) by_method[label_of(r->method, r->db_size, false)][{r->demo_seed, r->target_id}] = (*r).*index;
   }
   std::vector<std::string> names;
   for (const auto& [m, v] : by_method) names.push_back(m);
@@ -95,58 +95,12 @@ nlohmann::json pairwise_wilcoxon(const std::vector<const Row*>& rows, double Row
 
 }  // namespace
 
-episode::MethodSpec spec_of(const Row& r, const SuiteSpec& suite) {
-  for (episode::MethodSpec m : suite.methods) {
-    if (m.method == episode::kExternal && m.name == r.method) {
-      m.workspace_guard = r.guard;
-      return m;
-    }
-  }
-  return episode::MethodSpec(r.method, r.db_size, r.guard);
-}
-
-std::string Row::label() const { return label_of(method, db_size, guard); }
-
-Row parse_row(const std::string& text, const std::string& source) {
-  static const std::vector<std::string> header = io::split(csv_header(), ',');
-  const std::vector<std::string> c = io::split(text, ',');
-  const std::string shown = "'" + io::printable(text.substr(0, 60)) + (text.size() > 60 ? "...'" : "'");
-  if (c.size() != header.size()) {
-    throw Error(source + ": expected " + std::to_string(header.size()) + " fields in row " + shown + ", got " +
-                std::to_string(c.size()));
-  }
-  const auto col = [&](const char* name) -> const std::string& {
-    return c[static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin())];
-  };
-  Row r;
-  r.text = text;
-  try {
-    r.session = std::stoi(col("session"));
-    r.task = col("task");
-    r.method = col("method");
-    r.db_size = std::stoi(col("db_size"));
-    r.guard = col("workspace_guard") == "1";
-    r.seed = std::stoull(col("demo_seed"));
-    r.target = std::stoi(col("target_id"));
-    r.success = col("success") == "1";
-    r.paper_success = col("paper_success") == "1";
-    r.reason = col("reason");
-    r.npe = std::stod(col("npe"));
-    r.hli = std::stod(col("hli"));
-    r.exec_key_position_error = std::stod(col("exec_key_position_error"));
-    r.exec_key_orientation_error = std::stod(col("exec_key_orientation_error"));
-    r.max_joint_speed_ratio = std::stod(col("max_joint_speed_ratio"));
-    r.contact = col("contact");
-  } catch (const std::logic_error&) {
-    throw Error(source + ": malformed row " + shown);
-  }
-  return r;
-}
+std::string label_of(const Row& r) { return label_of(r.method, r.db_size, r.workspace_guard); }
 
 Results summarize(const SuiteSpec& suite, const std::map<long, std::string>& journal) {
   Results out;
   std::vector<Row>& rows = out.rows;
-  for (const auto& [i, text] : journal) rows.push_back(parse_row(text, "journal.csv, episode " + std::to_string(i)));
+  for (const auto& [i, text] : journal) rows.push_back(episode::parse_row(text, "journal.csv, episode " + std::to_string(i)));
   nlohmann::json& summary = out.summary;
   summary["suite"] = suite.name;
   summary["episodes_run"] = rows.size();
@@ -159,11 +113,10 @@ Results summarize(const SuiteSpec& suite, const std::map<long, std::string>& jou
   if (std::find(suite.sessions.begin(), suite.sessions.end(), 2) != suite.sessions.end()) {
     std::vector<Row> derived;
     for (const Row& r : rows) {
-      const auto it = m_i.find(std::make_tuple(r.task, r.seed, r.guard));
+      const auto it = m_i.find(std::make_tuple(r.task, r.demo_seed, r.workspace_guard));
       if (r.session == 1 && it != m_i.end() && r.db_size == it->second) {
         Row d = r;
         d.session = 2;
-        d.text = "2" + r.text.substr(r.text.find(','));
         derived.push_back(d);
       }
     }
@@ -175,7 +128,7 @@ Results summarize(const SuiteSpec& suite, const std::map<long, std::string>& jou
   std::map<std::string, sim::TaskSpec> tasks;  // the suite's grid of each task (session 2's targets)
   for (const std::string& t : suite.tasks) tasks.emplace(t, suite_task(t, suite));
   std::map<std::tuple<int, std::string, std::string>, std::vector<const Row*>> groups;
-  for (const Row& r : rows) groups[std::make_tuple(r.session, r.task, r.label())].push_back(&r);
+  for (const Row& r : rows) groups[std::make_tuple(r.session, r.task, label_of(r))].push_back(&r);
   for (const auto& [key, group] : groups) {
     std::vector<double> npe, hli, pos, ori;
     int ok = 0, paper = 0;
@@ -185,7 +138,7 @@ Results summarize(const SuiteSpec& suite, const std::map<long, std::string>& jou
     for (const Row* r : group) {
       ok += r->success;
       paper += r->paper_success;
-      auto& [n_seed, ok_seed] = by_seed[r->seed];
+      auto& [n_seed, ok_seed] = by_seed[r->demo_seed];
       ++n_seed;
       ok_seed.first += r->success;
       ok_seed.second += r->paper_success;
@@ -220,18 +173,18 @@ Results summarize(const SuiteSpec& suite, const std::map<long, std::string>& jou
     g["paper_sr_over_seeds"] = moments(paper_seeds);
     const std::string& task_name = std::get<1>(key);
     const sim::TaskSpec grid_task = tasks.count(task_name) ? tasks.at(task_name) : suite_task(task_name, suite);
-    g["dbt_minutes"] = episode::demos_recorded(grid_task, spec_of(*group.front(), suite)) * suite.dbt_minutes_per_demo;
+    g["dbt_minutes"] = episode::demos_recorded(grid_task, method_of(*group.front(), suite)) * suite.dbt_minutes_per_demo;
     if (std::get<0>(key) == 2 && tasks.count(task_name)) {
       // the largest NPE within one grid step of a demonstration the method uses, and elsewhere
       const sim::TaskSpec& task = tasks.at(task_name);
       const Row& first = *group.front();
       std::vector<int> demos;
-      if (first.method != episode::kReplay) demos = episode::database_targets(task, spec_of(first, suite));
+      if (first.method != episode::kReplay) demos = episode::database_targets(task, method_of(first, suite));
       const double step = std::max(task.row_step.norm(), task.column_step.norm()) + 1e-9;
       double near = NAN, far = NAN;
       for (const Row* r : group) {
         double d = std::numeric_limits<double>::infinity();
-        for (int id : demos) d = std::min(d, (task.target(id) - task.target(r->target)).norm());
+        for (int id : demos) d = std::min(d, (task.target(id) - task.target(r->target_id)).norm());
         double& slot = d <= step ? near : far;
         if (std::isfinite(r->npe)) slot = std::isnan(slot) ? r->npe : std::max(slot, r->npe);
       }
@@ -245,7 +198,7 @@ Results summarize(const SuiteSpec& suite, const std::map<long, std::string>& jou
   // and target, Bonferroni
   std::map<std::pair<std::string, bool>, std::vector<const Row*>> by_task;
   for (const Row& r : rows) {
-    if (r.session == 2) by_task[{r.task, r.guard}].push_back(&r);
+    if (r.session == 2) by_task[{r.task, r.workspace_guard}].push_back(&r);
   }
   for (const auto& [key, group] : by_task) {
     const char* guard = key.second ? "guard" : "no_guard";
@@ -255,7 +208,7 @@ Results summarize(const SuiteSpec& suite, const std::map<long, std::string>& jou
   // the largest NPE per session-2 method and task (the paper quotes maxima)
   for (const Row& r : rows) {
     if (r.session != 2 || !std::isfinite(r.npe) || r.method == episode::kReplay) continue;
-    nlohmann::json& m = summary["max_npe"][r.task][r.label()];
+    nlohmann::json& m = summary["max_npe"][r.task][label_of(r)];
     if (m.is_null() || r.npe > m.get<double>()) m = r.npe;
   }
   return out;

@@ -128,7 +128,7 @@ TEST(RenderEpisodeTest, FurrowRenderGivesTheSameBytesAsTheSuite) {
   // a results folder with the suite and one row (ID 1: the second row)
   fs::create_directories(dir.file("results"));
   fs::copy_file(std::string(FURROW_MODEL_DIR) + "/suites/quick.yaml", dir.file("results/suite.yaml"));
-  const std::vector<std::string> header = io::split(suite::csv_header(), ',');
+  const std::vector<std::string> header = io::split(episode::csv_header(), ',');
   const auto row = [&](const std::string& task, const std::string& method, int target) {
     std::string line;
     for (const std::string& c : header) {
@@ -143,7 +143,7 @@ TEST(RenderEpisodeTest, FurrowRenderGivesTheSameBytesAsTheSuite) {
     }
     return line + "\n";
   };
-  dir.write("results/episodes.csv", suite::csv_header() + "\n" + row("digging", "proposed-2", 12) +
+  dir.write("results/episodes.csv", episode::csv_header() + "\n" + row("digging", "proposed-2", 12) +
                                         row("seeding", "conventional-1", 0));
   const auto res = run_furrow("render --results " + dir.file("results") + " --episode 1 --out " + dir.file("b") +
                               " --fps 2 --width 320 --height 240");
@@ -178,24 +178,39 @@ TEST(RenderEpisodeTest, WithoutGlRenderingReportsAnErrorAndDoesNotThrow) {
   EXPECT_NE(read_file(dir.file("renders/index.md")).find("Not rendered: "), std::string::npos);
 }
 
+episode::EpisodeRow policy_row(int session, const std::string& task, const std::string& method, int db_size,
+                               bool success, const std::string& reason, bool guard = false) {
+  episode::EpisodeRow r;
+  r.session = session;
+  r.task = task;
+  r.method = method;
+  r.db_size = db_size;
+  r.success = success;
+  r.reason = reason;
+  r.workspace_guard = guard;
+  return r;
+}
+
 TEST(RenderPolicyTest, SelectionFollowsSuiteOrder) {
-  const std::vector<RenderCandidate> rows = {
-      {1, "digging", "conventional-db/3", 0, false, "collision", false},  // 0: session 1 failure
-      {2, "digging", "proposed-2", 0, true, "", false},          // 1: first success of digging/proposed-2
-      {2, "digging", "proposed-2", 1, false, "collision", false},  // 2: first collision
-      {2, "digging", "proposed-2", 2, true, "", false},          // 3: second success
-      {2, "digging", "proposed-2", 3, false, "collision", false},  // 4: second collision
-      {2, "digging", "proposed-2", 4, false, "goal", false},     // 5: first goal failure
-      {2, "seeding", "proposed-2", 0, true, "", false},          // 6: first success of seeding/proposed-2
-      {2, "digging", "proposed-2+guard", 0, false, "goal", true},  // 7: guarded: not sampled
-      {3, "harvesting", "proposed-2", 0, true, "", false},       // 8: session 3
+  const std::vector<episode::EpisodeRow> rows = {
+      policy_row(1, "digging", "conventional-db", 3, false, "collision"),  // 0: session 1 failure
+      policy_row(2, "digging", "proposed-2", 0, true, ""),                 // 1: first success of digging/proposed-2
+      policy_row(2, "digging", "proposed-2", 0, false, "collision"),       // 2: first collision
+      policy_row(2, "digging", "proposed-2", 0, true, ""),                 // 3: second success
+      policy_row(2, "digging", "proposed-2", 0, false, "collision"),       // 4: second collision
+      policy_row(2, "digging", "proposed-2", 0, false, "goal"),            // 5: first goal failure
+      policy_row(2, "seeding", "proposed-2", 0, true, ""),                 // 6: first success of seeding/proposed-2
+      policy_row(2, "digging", "proposed-2", 0, false, "goal", true),      // 7: guarded: not sampled
+      policy_row(3, "harvesting", "proposed-2", 0, true, ""),              // 8: session 3
+      policy_row(2, "digging", "interp-n", 4, true, ""),                   // 9: interp-n/4's first success
+      policy_row(2, "digging", "interp-n", 9, true, ""),                   // 10: another method: interp-n/9
   };
   EXPECT_EQ(select_for_render(RenderPolicy::kNone, rows), (std::vector<std::size_t>{}));
   EXPECT_EQ(select_for_render(RenderPolicy::kFailures, rows), (std::vector<std::size_t>{0, 2, 4, 5, 7}));
-  EXPECT_EQ(select_for_render(RenderPolicy::kSample, rows), (std::vector<std::size_t>{1, 2, 5, 6, 8}));
+  EXPECT_EQ(select_for_render(RenderPolicy::kSample, rows), (std::vector<std::size_t>{1, 2, 5, 6, 8, 9, 10}));
   EXPECT_EQ(select_for_render(RenderPolicy::kAll, rows).size(), rows.size());
   // a suite run with the guard only samples its guarded runs
-  const std::vector<RenderCandidate> guarded = {{2, "digging", "proposed-2+guard", 0, false, "goal", true}};
+  const std::vector<episode::EpisodeRow> guarded = {policy_row(2, "digging", "proposed-2", 0, false, "goal", true)};
   EXPECT_EQ(select_for_render(RenderPolicy::kSample, guarded), (std::vector<std::size_t>{0}));
   EXPECT_EQ(parse_render_policy("sample"), RenderPolicy::kSample);
   EXPECT_THROW(parse_render_policy("some"), furrow::Error);

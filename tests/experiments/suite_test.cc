@@ -73,8 +73,8 @@ void expect_schema(const std::string& out, const nlohmann::json& summary) {
   const std::string csv = read_file(out + "/episodes.csv");
   const std::vector<std::string> lines = io::split(csv.substr(0, csv.size() - 1), '\n');
   ASSERT_GE(lines.size(), 2u);
-  EXPECT_EQ(lines.front(), suite::csv_header());
-  const size_t fields = io::split(suite::csv_header(), ',').size();
+  EXPECT_EQ(lines.front(), episode::csv_header());
+  const size_t fields = io::split(episode::csv_header(), ',').size();
   for (const std::string& line : lines) EXPECT_EQ(io::split(line, ',').size(), fields) << line;
   for (const char* key : {"suite", "episodes", "episodes_run", "sessions", "wilcoxon_npe", "wilcoxon_hli", "max_npe"}) {
     EXPECT_TRUE(summary.contains(key)) << key;

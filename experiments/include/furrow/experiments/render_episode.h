@@ -27,6 +27,7 @@
 
 #include "furrow/experiments/demos.h"
 #include "furrow/experiments/episode.h"
+#include "furrow/experiments/episode_row.h"
 #include "furrow/sim/episode_render.h"
 
 namespace CLI {
@@ -106,29 +107,19 @@ enum class RenderPolicy { kNone, kFailures, kSample, kAll };
 /// \throws furrow::Error naming the bad value.
 RenderPolicy parse_render_policy(const std::string& name);
 
-/// What select_for_render needs of one row of a suite.
-struct RenderCandidate {
-  int session = 2;
-  std::string task;
-  std::string method;  ///< the method label (guard and database size included)
-  int target_id = 0;
-  bool success = false;
-  std::string reason;  ///< "" on success
-  bool guard = false;  ///< run with the workspace guard
-};
-
 /// Indices (into `rows`, which are in the suite's order) of the episodes to render:
 ///   none      nothing
 ///   failures  every failed episode, any session
 ///   sample    of the runs without the workspace guard (with it, if the suite has none
-///             without): in session 2, for each task and method, the first success and the
+///             without): in session 2, for each task and method (its database size and guard
+///             setting included), the first success and the
 ///             first failure of each reason (in suite order); every episode of session 3.
 ///             (Not every failure: the paper suite has ~175 failures of session 2, 44,000
 ///             frames at 10 fps. One of each kind shows why a method fails; furrow render
 ///             draws any other.)
 ///   all       every episode
 /// Depends on the rows' order only (not on which episode finished first). Increasing.
-std::vector<std::size_t> select_for_render(RenderPolicy policy, const std::vector<RenderCandidate>& rows);
+std::vector<std::size_t> select_for_render(RenderPolicy policy, const std::vector<episode::EpisodeRow>& rows);
 
 /// `furrow render --results DIR --episode ID`: episode ID is the 0-based row of DIR/episodes.csv
 /// (the first row after the header is 0). Reads DIR/suite.yaml, records the demonstrations

@@ -44,6 +44,7 @@
 #include <vector>
 
 #include "furrow/experiments/episode.h"
+#include "furrow/experiments/episode_row.h"
 #include "furrow/experiments/render_episode.h"
 
 namespace furrow::suite {
@@ -163,8 +164,9 @@ void merge(const SuiteSpec& suite, const std::vector<std::string>& dirs, const s
 /// a change in the report, or for shards merged by hand).
 void report(const std::string& dir);
 
-/// The header of episodes.csv.
-std::string csv_header();
+/// The method of a row of episodes.csv: the suite's entry of that method (its kernels; an
+/// external method's command), with the row's database size and guard setting.
+episode::MethodSpec method_of(const episode::EpisodeRow& row, const SuiteSpec& suite);
 
 /// Success rates of `summary.json` (the file at `summary_path`) as a regression baseline:
 /// {"tolerance_episodes": 1, "sr": {"<task>": {"<method label>": SR [%]}}} for session 2.
