@@ -1,5 +1,5 @@
 # furrow_sim: everything that touches MuJoCo (and OSMesa for rendering).
-file(GLOB FURROW_SIM_SOURCES CONFIGURE_DEPENDS src/*.cc)
+file(GLOB FURROW_SIM_SOURCES CONFIGURE_DEPENDS src/*.cc src/goals/*.cc)
 if(FURROW_SIM_SOURCES)
   add_library(furrow_sim ${FURROW_SIM_SOURCES})
   target_include_directories(furrow_sim PUBLIC include)

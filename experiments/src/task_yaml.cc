@@ -1,12 +1,15 @@
 #include "furrow/experiments/task_yaml.h"
 
+#include <algorithm>
 #include <filesystem>
+#include <set>
 
 #include "furrow/experiments/csv.h"
 #include "furrow/experiments/files.h"
 #include "furrow/experiments/model_check.h"
 #include "furrow/experiments/yaml_reader.h"
 #include "furrow/planner/error.h"
+#include "furrow/sim/goal_types.h"
 
 namespace furrow::io {
 namespace {
@@ -71,6 +74,56 @@ double non_negative(const YamlReader& r, const YAML::Node& n, const std::string&
   return v;
 }
 
+/// {min: [x, y, z], max: [x, y, z]} with max > min on every axis.
+sim::Box read_box(const YamlReader& r, const YAML::Node& n, const std::string& key) {
+  r.check_keys(n, key, {"min", "max"});
+  sim::Box box;
+  box.min = r.vec3(r.child(n, key, "min"), key + ".min");
+  box.max = r.vec3(r.child(n, key, "max"), key + ".max");
+  for (int axis = 0; axis < 3; ++axis) {
+    if (!(box.max(axis) > box.min(axis))) {
+      r.fail(n, key, std::string("max must exceed min on every axis, got ") + "xyz"[axis] + ": min " +
+                         format_double(box.min(axis)) + ", max " + format_double(box.max(axis)));
+    }
+  }
+  return box;
+}
+
+/// {type: NAME, PARAMETER: VALUE, ...}: a registered goal type with exactly its parameters.
+sim::GoalSpec read_goal(const YamlReader& r, const YAML::Node& n, const sim::TaskSpec& task) {
+  const std::string key = "goal";
+  if (!n.IsMap()) r.fail(n, key, "expected a map {type: NAME, ...}");
+  sim::GoalSpec goal;
+  const YAML::Node type = r.child(n, key, "type");
+  goal.type = r.string(type, "goal.type");
+  const sim::GoalType* registered = sim::find_goal_type(goal.type);
+  if (!registered) {
+    std::string list;
+    for (const sim::GoalType& g : sim::goal_types()) list += (list.empty() ? "" : ", ") + g.name;
+    r.fail(type, "goal.type", "unknown goal type '" + printable(goal.type) + "' (expected one of " + list + ")");
+  }
+  std::set<std::string> allowed{"type"};
+  for (const sim::GoalParam& p : registered->params) allowed.insert(p.name);
+  r.check_keys(n, key, allowed);
+  for (const sim::GoalParam& p : registered->params) {
+    const YAML::Node v = r.child(n, key, p.name);
+    const std::string at = join_key(key, p.name);
+    switch (p.kind) {
+      case sim::GoalParam::Kind::kNumber: goal.numbers[p.name] = positive(r, v, at); break;
+      case sim::GoalParam::Kind::kBox: goal.boxes[p.name] = read_box(r, v, at); break;
+      case sim::GoalParam::Kind::kSegment: {
+        const std::string segment = r.string(v, at);
+        const bool known = std::any_of(task.segments.begin(), task.segments.end(),
+                                       [&](const sim::SegmentSpec& s) { return s.name == segment; });
+        if (!known) r.fail(v, at, "no segment named '" + printable(segment) + "' under 'segments'");
+        goal.segments[p.name] = segment;
+        break;
+      }
+    }
+  }
+  return goal;
+}
+
 void read_demonstrator(const YamlReader& r, const YAML::Node& n, sim::DemonstratorParams& d) {
   const std::string key = "demonstrator";
   r.check_keys(n, key, {"rate_hz", "fitts_a_s", "fitts_b_s_per_bit", "fitts_width_m", "clearance_m",
@@ -104,7 +157,7 @@ sim::TaskSpec load_task(const std::string& path) {
   const YamlReader r(path);
   const YAML::Node& root = r.root();
   r.check_keys(root, "", {"task", "scene", "grid", "boundary_targets", "middle_target", "workspace",
-                          "tolerances", "approach", "poses", "segments", "intended_contacts", "demonstrator"});
+                          "tolerances", "approach", "poses", "segments", "intended_contacts", "goal", "demonstrator"});
   sim::TaskSpec t;
   t.source = path;
   t.name = r.name(r.child(root, "", "task"), "task");
@@ -169,16 +222,7 @@ sim::TaskSpec load_task(const std::string& path) {
   t.middle_target = target_id(r.child(root, "", "middle_target"), "middle_target");
 
   // workspace and tolerances
-  const YAML::Node ws = r.child(root, "", "workspace");
-  r.check_keys(ws, "workspace", {"min", "max"});
-  t.workspace.min = r.vec3(r.child(ws, "workspace", "min"), "workspace.min");
-  t.workspace.max = r.vec3(r.child(ws, "workspace", "max"), "workspace.max");
-  for (int axis = 0; axis < 3; ++axis) {
-    if (!(t.workspace.max(axis) > t.workspace.min(axis))) {
-      r.fail(ws, "workspace", std::string("max must exceed min on every axis, got ") + "xyz"[axis] + ": min " +
-                                  format_double(t.workspace.min(axis)) + ", max " + format_double(t.workspace.max(axis)));
-    }
-  }
+  t.workspace = read_box(r, r.child(root, "", "workspace"), "workspace");
   const YAML::Node tol = r.child(root, "", "tolerances");
   r.check_keys(tol, "tolerances", {"position_m", "orientation_rad"});
   t.position_tolerance = positive(r, r.child(tol, "tolerances", "position_m"), "tolerances.position_m");
@@ -234,6 +278,7 @@ sim::TaskSpec load_task(const std::string& path) {
     }
   }
   read_demonstrator(r, r.child(root, "", "demonstrator"), t.demonstrator);
+  t.goal = read_goal(r, r.child(root, "", "goal"), t);
   return t;
 }
 

@@ -63,6 +63,15 @@ segments:
 intended_contacts:
   - {object: trowel, geom: bed_soil}   # the blade scoops the soil
 
+# The goal (sim/src/goals/dig_and_put_back.cc): while the hand digs, the trowel's tip goes below
+# the soil within the position tolerance of the target (horizontally), and the trowel ends,
+# released, back in its rack: the blade's tip in the rack's cup (it may lean on the cup's wall).
+goal:
+  type: dig_and_put_back
+  segment: digging            # the segment during which the tip is measured
+  put_back_m: 0.05            # put back: the tip ends within 5 cm (horizontally) of the rack's centre
+  below_cup_floor_m: 0.005    # in the cup: above its floor's top less 5 mm (the tip resting on it), below its wall's top
+
 demonstrator:
   rate_hz: 100                 # Tiago's joint_states rate: kinesthetic demos record at 100 Hz
   # Fitts' law, Shannon form (MacKenzie 1992): T = a + b log2(1 + D / W). Free arm movements

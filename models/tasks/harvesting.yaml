@@ -57,6 +57,14 @@ segments:
     via: [{pose: ready, approach: down, joint_space: true}]
     to: {home: true}
 
+# The goal (sim/src/goals/fruit_in_crate.cc): the fruit came off its stem and ends, released,
+# inside the crate.
+goal:
+  type: fruit_in_crate
+  # the crate's inside, from the crate's origin (on the ground): its walls stand at +-0.145 x
+  # +-0.105 (0.005 thick), its floor at 0.30 and its walls reach to 0.40
+  crate_inner: {min: [-0.14, -0.10, 0.30], max: [0.14, 0.10, 0.40]}
+
 demonstrator:
   rate_hz: 100                 # Tiago's joint_states rate: kinesthetic demos record at 100 Hz
   # Fitts' law, Shannon form (MacKenzie 1992): T = a + b log2(1 + D / W). Free arm movements

@@ -63,6 +63,17 @@ segments:
     via: [{pose: ready}]
     to: {home: true}
 
+# The goal (sim/src/goals/pour_and_put_back.cc): while the hand waters, the can pours, the rose
+# passes within the position tolerance of the seeds, and every drop lands on the bed's soil (the
+# water falls straight down from the rose); and the can ends, released, upright on its stand.
+goal:
+  type: pour_and_put_back
+  segment: irrigation   # the segment during which the pouring is measured
+  pour_tilt_rad: 0.15   # the can pours while its axis leans more than this from vertical (the task tips it by 0.3 rad; water starts to run at about half of that)
+  put_back_m: 0.05      # put back: the can ends within 5 cm (horizontally) of the stand's centre
+  on_stand_m: 0.02      # standing on the stand: its origin within 2 cm of the height of the stand's top
+  upright_rad: 0.1      # and upright: its axis within 0.1 rad (6 degrees) of vertical
+
 demonstrator:
   rate_hz: 100                 # Tiago's joint_states rate: kinesthetic demos record at 100 Hz
   # Fitts' law, Shannon form (MacKenzie 1992): T = a + b log2(1 + D / W). Free arm movements

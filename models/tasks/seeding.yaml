@@ -47,6 +47,13 @@ segments:
     via: [{pose: ready}]
     to: {home: true}
 
+# The goal (sim/src/goals/seed_in_hole.cc): the seed ends, released, within the position
+# tolerance of the hole (horizontally), resting on the soil.
+goal:
+  type: seed_in_hole
+  max_z_m: 0.53         # on the soil: below this height (the soil's surface is at z 0.50, the seed's radius 0.008)
+  below_soil_m: 0.01    # and no more than 1 cm below the soil's surface (it has not fallen through)
+
 demonstrator:
   rate_hz: 100                 # Tiago's joint_states rate: kinesthetic demos record at 100 Hz
   # Fitts' law, Shannon form (MacKenzie 1992): T = a + b log2(1 + D / W). Free arm movements

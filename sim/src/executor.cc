@@ -1,5 +1,5 @@
 // The MuJoCo executor: runs a joint plan on the Tiago in a task scene (see executor.h for the
-// contract and held_objects.h for the attachment and stem models).
+// contract, held_objects.h for the attachment and stem models, goals/ for the tasks' goals).
 #include <furrow/sim/executor.h>
 #include <furrow/sim/model.h>
 #include <furrow/sim/robot.h>
@@ -11,10 +11,10 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <map>
-#include <sstream>
+#include <memory>
 #include <utility>
 
+#include "goals/goal.h"
 #include "held_objects.h"
 
 namespace furrow::sim {
@@ -28,14 +28,6 @@ constexpr int kPlanJoints = 8;
 /// Finger joints (right, left) in RobotIndex order.
 constexpr int kFingerRight = 8;
 constexpr int kFingerLeft = 9;
-
-/// Pouring: the can counts as tilted when its axis leans more than this from vertical [rad]
-/// (the task tilts it by 0.3 rad; water starts to run at about half of that).
-constexpr double kPourTilt = 0.15;
-/// A released object counts as "put back" within this horizontal distance of its home [m].
-constexpr double kPutBackTol = 0.05;
-/// Soil surface: the seed rests "on the soil" below this height [m] (soil z 0.50, seed r 0.008).
-constexpr double kSeedOnSoilZ = 0.53;
 
 double elapsed_ms(Clock::time_point since) {
   return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
@@ -113,16 +105,6 @@ double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
   return (p - (a + s * ab)).norm();
 }
 
-double horizontal_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  return (a - b).head<2>().norm();
-}
-
-/// Angle between the body z axis of `q` and the world vertical [rad].
-double tilt_from_vertical(const Eigen::Quaterniond& q) {
-  const Eigen::Vector3d z = q * Eigen::Vector3d::UnitZ();
-  return std::acos(std::clamp(z.z(), -1.0, 1.0));
-}
-
 }  // namespace
 
 JointPlan plan_from_demonstration(const Demonstration& demo) {
@@ -169,22 +151,18 @@ struct Executor::Impl {
   std::array<double, kRobotJoints> joint_damping{};  ///< joint damping [N m s/rad, N s/m]
   std::vector<FreeObject> objects;
   ContactRule contact_rule;
+  std::unique_ptr<Goal> goal;  ///< the task's goal (sim/src/goals/)
   std::vector<mjtNum> acc_full, force_full;  ///< nv scratch for mj_mulM
-  // scene landmarks (-1 where the scene has none)
-  int trowel = -1, seed = -1, can = -1, fruit = -1;  ///< object indices
-  int trowel_tip_site = -1, can_spout_site = -1;
-  double soil_z = 0.50;
-  Box soil_box;  ///< the bed's soil (an axis-aligned box geom)
-  Eigen::Vector3d rack_pos = Eigen::Vector3d::Zero(), stand_pos = Eigen::Vector3d::Zero();
-  double stand_top_z = 0.45;
-  double rack_cup_floor_z = 0.50, rack_cup_top_z = 0.58;  ///< the rack's cup [m]
-  Eigen::Vector3d crate_pos = Eigen::Vector3d::Zero();
-  bool has_crate = false, has_rack = false, has_stand = false;
   double frame_fps = 0.0;  ///< 0: no frames
   double stop_tracking_tol = 0.0;  ///< > 0: stop at the first collision or this tracking error
 
   Impl(const TaskSpec& t, const ModelPtr& mp)
-      : task(t), model(&mp), m(mp.get()), objects(detail::find_free_objects(m)), contact_rule(make_contact_rule(mp)) {
+      : task(t),
+        model(&mp),
+        m(mp.get()),
+        objects(detail::find_free_objects(m)),
+        contact_rule(make_contact_rule(mp)),
+        goal(make_goal(task, m, objects)) {
     install_mujoco_handlers();
     data = make_data(mp);
     robot = make_robot_index(mp);
@@ -197,7 +175,6 @@ struct Executor::Impl {
     }
     acc_full.assign(std::size_t(m->nv), 0.0);
     force_full.assign(std::size_t(m->nv), 0.0);
-    find_landmarks();
   }
 
   /// The contact rule of this scene, with the task's intended contacts.
@@ -217,44 +194,58 @@ struct Executor::Impl {
     return rule;
   }
 
-  void find_landmarks() {
-    for (std::size_t o = 0; o < objects.size(); ++o) {
-      const std::string& n = objects[o].name;
-      if (n == "trowel") trowel = int(o);
-      if (n == "seed") seed = int(o);
-      if (n == "watering_can") can = int(o);
-      if (n == "fruit") fruit = int(o);
+  /// One run's state, from its reset to its result.
+  struct Episode {
+    Episode(const JointPlan& p, const Eigen::Vector3d& t, ExecutionResult r)
+        : plan(p), target(t), interp(p), n(int(p.t.size())), result(std::move(r)) {}
+    const JointPlan& plan;
+    const Eigen::Vector3d target;
+    const PlanInterpolator interp;
+    const int n;  ///< plan samples
+    ExecutionResult result;
+    std::vector<detail::Stem> stems;
+    std::vector<bool> on_stem;
+    int task_object = -1;  ///< the free object nearest to the target at the start
+    double finger_preshape = 0.0;  ///< finger target while empty-handed
+    double homing_from = 0.0;      ///< from then on, empty fingers go to their home width [s]
+    bool hand_closed = false;      ///< from a grasp event to the next release
+    double finger_grip = 0.0;      ///< finger target while closed
+    int held = -1;  ///< the object in the hand, -1: none
+    detail::Attachment attachment;
+    std::vector<bool> detached;        ///< per object: came off its stem
+    std::vector<double> detach_time;   ///< per object: when [s], -1: never
+    std::vector<std::string> event_log;  ///< grasps, releases and detachments, for goal_detail
+    std::vector<DemoEvent> events;  ///< the plan's, by sample
+    std::size_t next_event = 0;
+    int next_sample = 0;  ///< the next executed-tool sample to record
+    double next_frame_t = 0.0;
+
+    /// The plan segment at time t [s]; -1 after the plan's end.
+    int segment_at(double t) const {
+      if (!(t <= interp.duration())) return -1;
+      const int segments = int(plan.segment_end.size());
+      const int sample = std::min(n - 1, int(std::floor(t / interp.duration() * (n - 1) + 1e-9)));
+      for (int s = 0; s < segments; ++s)
+        if (sample <= plan.segment_end[std::size_t(s)]) return s;
+      return segments - 1;
     }
-    trowel_tip_site = mj_name2id(m, mjOBJ_SITE, "trowel_tip");
-    can_spout_site = mj_name2id(m, mjOBJ_SITE, "can_spout_tip");
-    const int soil = mj_name2id(m, mjOBJ_GEOM, "bed_soil");
-    if (soil >= 0) {
-      const int b = m->geom_bodyid[soil];
-      const Eigen::Vector3d centre = Eigen::Vector3d(m->body_pos + 3 * b) + Eigen::Vector3d(m->geom_pos + 3 * soil);
-      const Eigen::Vector3d half(m->geom_size + 3 * soil);
-      soil_box.min = centre - half;
-      soil_box.max = centre + half;
-      soil_z = soil_box.max.z();
-    }
-    const auto body_position = [&](const char* name, Eigen::Vector3d& out) {
-      const int b = mj_name2id(m, mjOBJ_BODY, name);
-      if (b >= 0) out = Eigen::Vector3d(m->body_pos + 3 * b);
-      return b >= 0;
-    };
-    has_rack = body_position("rack", rack_pos);
-    has_stand = body_position("can_stand", stand_pos);
-    has_crate = body_position("crate", crate_pos);
-    const int cup_floor = mj_name2id(m, mjOBJ_GEOM, "rack_cup_floor");
-    const int cup_wall = mj_name2id(m, mjOBJ_GEOM, "rack_cup_wall_px");
-    if (cup_floor >= 0 && cup_wall >= 0) {
-      rack_cup_floor_z = m->geom_pos[3 * cup_floor + 2] + m->geom_size[3 * cup_floor + 2] - 0.005;
-      rack_cup_top_z = m->geom_pos[3 * cup_wall + 2] + m->geom_size[3 * cup_wall + 2];
-    }
-    const int top = mj_name2id(m, mjOBJ_GEOM, "can_stand_top");
-    if (top >= 0) stand_top_z = m->geom_pos[3 * top + 2] + m->geom_size[3 * top + 2];
-  }
+  };
 
   ExecutionResult run(const JointPlan& plan, const Eigen::Vector3d& target);
+  void reset(Episode& e);
+  void place_objects(Episode& e);
+  void handle_events(Episode& e, double t);
+  void grasp(Episode& e, double t);
+  void set_fingers(const Episode& e, double t);
+  void set_servo_targets(const Episode& e, double t);
+  void apply_stems(const Episode& e);
+  bool step(Episode& e, double t);
+  void carry_held_object(Episode& e);
+  void record_samples(Episode& e, double t_now);
+  void record_frame(Episode& e, bool last);
+  bool has_failed(const Episode& e) const;
+  void judge(Episode& e) const;
+  void finish(Episode& e);
 };
 
 Executor::Executor(const TaskSpec& task, const ModelPtr& model)
@@ -318,15 +309,23 @@ std::string check_plan(const JointPlan& plan, const std::string& task) {
 
 }  // namespace
 
-ExecutionResult Executor::Impl::run(const JointPlan& plan, const Eigen::Vector3d& target) {
-  const auto t_start = Clock::now();
+namespace {
+
+/// What a run reports before it executes anything.
+ExecutionResult empty_result() {
   ExecutionResult result;
   result.peak_joint_speed = Eigen::VectorXd::Zero(kPlanJoints);
-  const int n = int(plan.t.size());
+  result.executed_tool.names = {"x", "y", "z", "qw", "qx", "qy", "qz"};
+  return result;
+}
 
+}  // namespace
+
+ExecutionResult Executor::Impl::run(const JointPlan& plan, const Eigen::Vector3d& target) {
+  const auto t_start = Clock::now();
+  ExecutionResult result = empty_result();
   // validate, and refuse a non-finite plan before any step
   const std::string bad = check_plan(plan, task.name);
-  result.executed_tool.names = {"x", "y", "z", "qw", "qx", "qy", "qz"};
   if (!bad.empty()) {
     result.unstable = true;
     result.unstable_message = bad;
@@ -334,348 +333,296 @@ ExecutionResult Executor::Impl::run(const JointPlan& plan, const Eigen::Vector3d
     result.total_ms = elapsed_ms(t_start);
     return result;
   }
-  const PlanInterpolator interp(plan);
-  const double h = m->opt.timestep;
-  const double t_end = interp.duration() + kSettleTime;
-  const int n_total = int(std::ceil(t_end / h - 1e-9));
-
-  // reset to the scene's home, then the per-episode placement
-  mjData* d = data.get();
-  reset_to_keyframe(*model, d, "home");
-  std::vector<detail::Stem> stems(objects.size());
-  std::vector<bool> on_stem(objects.size(), false);
-  for (std::size_t o = 0; o < objects.size(); ++o) {
-    const FreeObject& obj = objects[o];
-    if (!obj.on_stem) continue;
-    if (obj.anchor_site >= 0) {
-      stems[o].anchor = Eigen::Vector3d(d->site_xpos + 3 * obj.anchor_site);
-    } else {
-      // the single fruit of harvesting.xml hangs at the episode's target
-      for (int i = 0; i < 3; ++i) d->qpos[obj.qpos_adr + i] = target(i);
-      stems[o].anchor = target;
+  Episode e(plan, target, std::move(result));
+  reset(e);
+  const double t_end = e.interp.duration() + kSettleTime;
+  const int n_total = int(std::ceil(t_end / m->opt.timestep - 1e-9));
+  for (int k = 0; k < n_total; ++k) {
+    const double t = data->time;
+    handle_events(e, t);
+    set_fingers(e, t);
+    set_servo_targets(e, t);
+    apply_stems(e);
+    if (!step(e, t)) break;
+    carry_held_object(e);
+    record_samples(e, data->time);
+    record_frame(e, false);
+    // the contact rule (the contact list and its forces are of the step's start state)
+    contact_rule.observe(m, data.get(), t, e.held);
+    goal->observe(data.get(), e.segment_at(data->time));
+    if (has_failed(e)) {
+      e.result.stopped_at = data->time;
+      break;
     }
-    stems[o].rest = detail::object_orientation(d, obj);
-    on_stem[o] = true;
   }
-  mj_forward(m, d);
+  finish(e);
+  e.result.total_ms = elapsed_ms(t_start);
+  return std::move(e.result);
+}
+
+/// The scene's home, the per-episode placement, and the episode's state before its first step.
+void Executor::Impl::reset(Episode& e) {
+  place_objects(e);
   // the task object: the free object nearest to the target at the start
-  int task_object = -1;
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t o = 0; o < objects.size(); ++o) {
-    const double dist = (detail::object_position(d, objects[o]) - target).norm();
+    const double dist = (detail::object_position(data.get(), objects[o]) - e.target).norm();
     if (dist < best) {
       best = dist;
-      task_object = int(o);
+      e.task_object = int(o);
     }
   }
   // fingers: pre-shaped to the task object while empty-handed, home width when homing
   const double finger_limit = m->jnt_range[2 * robot.joint_id[kFingerRight] + 1];
-  const double finger_preshape =
-      task_object >= 0
-          ? std::min(finger_limit, objects[std::size_t(task_object)].grip_half_width +
-                                       kFingerClearance)
+  e.finger_preshape =
+      e.task_object >= 0
+          ? std::min(finger_limit, objects[std::size_t(e.task_object)].grip_half_width + kFingerClearance)
           : kRobotHome[kFingerRight];
-  const bool last_segment_homes =
-      !task.segments.empty() && task.segments.back().end.frame == PoseSpec::Frame::kHome &&
-      int(task.segments.size()) == int(plan.segment_end.size());
-  const double homing_from = last_segment_homes && plan.segment_end.size() >= 2
-                                ? plan.t(plan.segment_end[plan.segment_end.size() - 2])
-                                : std::numeric_limits<double>::infinity();
-  bool hand_closed = false;  // from a grasp event to the next release
-  double finger_grip = 0.0;  // finger target while closed
-
-  // per-episode state
-  int held = -1;
-  detail::Attachment attachment;
-  std::vector<bool> detached(objects.size(), false);
-  std::vector<double> detach_time(objects.size(), -1.0);
-  std::vector<std::string> event_log;
-  std::vector<DemoEvent> events = plan.events;
-  std::stable_sort(events.begin(), events.end(),
+  const std::vector<int>& ends = e.plan.segment_end;
+  const bool last_segment_homes = !task.segments.empty() &&
+                                  task.segments.back().end.frame == PoseSpec::Frame::kHome &&
+                                  int(task.segments.size()) == int(ends.size());
+  e.homing_from = last_segment_homes && ends.size() >= 2 ? e.plan.t(ends[ends.size() - 2])
+                                                         : std::numeric_limits<double>::infinity();
+  e.detached.assign(objects.size(), false);
+  e.detach_time.assign(objects.size(), -1.0);
+  e.events = e.plan.events;
+  std::stable_sort(e.events.begin(), e.events.end(),
                    [](const DemoEvent& a, const DemoEvent& b) { return a.sample < b.sample; });
-  std::size_t next_event = 0;
   contact_rule.reset();
-  // goal monitors
-  const int segments = int(plan.segment_end.size());
-  const auto segment_of = [&](double t) {
-    const int sample = std::min(n - 1, int(std::floor(t / interp.duration() * (n - 1) + 1e-9)));
-    for (int s = 0; s < segments; ++s)
-      if (sample <= plan.segment_end[std::size_t(s)]) return s;
-    return segments - 1;
-  };
-  int digging_segment = -1, irrigation_segment = -1;
-  for (int s = 0; s < int(task.segments.size()) && s < segments; ++s) {
-    if (task.segments[std::size_t(s)].name == "digging") digging_segment = s;
-    if (task.segments[std::size_t(s)].name == "irrigation") irrigation_segment = s;
-  }
-  double dig_best_dist = std::numeric_limits<double>::infinity();  // below soil, horizontal
-  double dig_min_tip_z = std::numeric_limits<double>::infinity();
-  // irrigation: while pouring, the rose's nearest pass to the seeds, and how far outside the
-  // soil it poured (the water falls from the rose)
-  double pour_time = 0.0, pour_min_dist = std::numeric_limits<double>::infinity(), pour_spilled = 0.0,
-         pour_max_tilt = 0.0;
-
+  goal->reset({e.target, e.task_object, int(ends.size())});
   // executed tool at the plan's rate: sample 0 is the start state
-  result.executed_tool.t = plan.t;
-  result.executed_tool.values.setZero(n, 7);
-  int next_sample = 0;
-  const auto record_samples = [&](double t_now) {
-    while (next_sample < n && t_now >= plan.t(next_sample) - 1e-9) {
-      const Eigen::Vector3d p = detail::site_position(d, robot.grasp_site);
-      const Eigen::Quaterniond q = detail::site_orientation(d, robot.grasp_site);
-      result.executed_tool.values.row(next_sample) << p.x(), p.y(), p.z(), q.w(), q.x(), q.y(),
-          q.z();
-      const Eigen::Vector3d planned = plan.tool.row(next_sample).transpose();
-      result.max_tracking_error = std::max(result.max_tracking_error, (p - planned).norm());
-      ++next_sample;
-    }
-  };
-  record_samples(0.0);
-  double next_frame_t = 0.0;
-  const auto record_frame = [&](bool last) {
-    if (frame_fps <= 0.0 || (!last && d->time < next_frame_t - 1e-9)) return;
-    result.frames.push_back({d->time, std::vector<double>(d->qpos, d->qpos + m->nq)});
-    next_frame_t += 1.0 / frame_fps;
-  };
-  record_frame(false);
+  e.result.executed_tool.t = e.plan.t;
+  e.result.executed_tool.values.setZero(e.n, 7);
+  record_samples(e, 0.0);
+  record_frame(e, false);
+}
 
-  double q_des[kPlanJoints], qd_des[kPlanJoints], qdd_des[kPlanJoints];
-  for (int k = 0; k < n_total; ++k) {
-    const double t = d->time;
+/// The 'home' keyframe, then the fruits on their stems (the single fruit of harvesting.xml hangs
+/// at the episode's target).
+void Executor::Impl::place_objects(Episode& e) {
+  mjData* d = data.get();
+  reset_to_keyframe(*model, d, "home");
+  e.stems.assign(objects.size(), {});
+  e.on_stem.assign(objects.size(), false);
+  for (std::size_t o = 0; o < objects.size(); ++o) {
+    const FreeObject& obj = objects[o];
+    if (!obj.on_stem) continue;
+    if (obj.anchor_site >= 0) {
+      e.stems[o].anchor = Eigen::Vector3d(d->site_xpos + 3 * obj.anchor_site);
+    } else {
+      for (int i = 0; i < 3; ++i) d->qpos[obj.qpos_adr + i] = e.target(i);
+      e.stems[o].anchor = e.target;
+    }
+    e.stems[o].rest = detail::object_orientation(d, obj);
+    e.on_stem[o] = true;
+  }
+  mj_forward(m, d);
+}
 
-    // events whose sample time has come
-    while (next_event < events.size() && t >= plan.t(events[next_event].sample) - 1e-9) {
-      const DemoEvent& e = events[next_event++];
-      const Eigen::Vector3d p_site = detail::site_position(d, robot.grasp_site);
-      const Eigen::Quaterniond q_site = detail::site_orientation(d, robot.grasp_site);
-      if (e.name == "grasp" && !hand_closed) {
-        hand_closed = true;
-        // the object nearest to the finger pads' axis, if it lies between the pads
-        const Eigen::Vector3d axis = q_site * Eigen::Vector3d::UnitX();
-        const Eigen::Vector3d a = p_site - 0.01 * axis, b = p_site + 0.10 * axis;
-        int nearest = -1;
-        double nearest_dist = std::numeric_limits<double>::infinity();
-        for (std::size_t o = 0; o < objects.size(); ++o) {
-          const double dist = distance_to_segment(detail::grasp_point(d, objects[o]), a, b);
-          if (dist < nearest_dist) {
-            nearest_dist = dist;
-            nearest = int(o);
-          }
-        }
-        double finger = 0.0;  // closed on nothing
-        if (nearest >= 0 && nearest_dist <= kCaptureRadius) {
-          held = nearest;
-          attachment.attach(d, objects[std::size_t(held)], p_site, q_site);
-          finger = std::max(0.0, objects[std::size_t(held)].grip_half_width - kFingerSqueeze);
-          event_log.push_back("grasped " + objects[std::size_t(held)].name + " at t " + fmt(t, 2));
-        } else {
-          event_log.push_back("grasp at t " + fmt(t, 2) + " closed on nothing (nearest object " +
-                              (nearest >= 0 ? fmt(nearest_dist) + " m" : std::string("none")) +
-                              " from the pads)");
-        }
-        finger_grip = finger;
-      } else if (e.name == "release") {
-        if (held >= 0) {
-          event_log.push_back("released " + objects[std::size_t(held)].name + " at t " +
-                              fmt(t, 2));
-        }
-        held = -1;
-        hand_closed = false;
-      }
-      // "detach" is the demonstrator's marker only: the stem decides by distance
+/// The plan's events whose sample time has come.
+void Executor::Impl::handle_events(Episode& e, double t) {
+  while (e.next_event < e.events.size() && t >= e.plan.t(e.events[e.next_event].sample) - 1e-9) {
+    const DemoEvent& ev = e.events[e.next_event++];
+    if (ev.name == "grasp" && !e.hand_closed) {
+      grasp(e, t);
+    } else if (ev.name == "release") {
+      if (e.held >= 0) e.event_log.push_back("released " + objects[std::size_t(e.held)].name + " at t " + fmt(t, 2));
+      e.held = -1;
+      e.hand_closed = false;
     }
+    // "detach" is the demonstrator's marker only: the stem decides by distance
+  }
+}
 
-    // finger targets
-    double finger = finger_preshape;
-    if (hand_closed) {
-      finger = finger_grip;
-    } else if (t > homing_from) {
-      finger = kRobotHome[kFingerRight];
-    }
-    d->ctrl[robot.actuator_id[kFingerRight]] = finger;
-    d->ctrl[robot.actuator_id[kFingerLeft]] = finger;
-
-    // servo targets and feedforward
-    interp.eval(t, q_des, qd_des, qdd_des);
-    std::fill(acc_full.begin(), acc_full.end(), 0.0);
-    for (int j = 0; j < kPlanJoints; ++j) {
-      d->ctrl[robot.actuator_id[std::size_t(j)]] = q_des[j] + servo_lead[std::size_t(j)] * qd_des[j];
-      acc_full[std::size_t(robot.joint_dof_adr[std::size_t(j)])] = qdd_des[j];
-    }
-    mj_mulM(m, d, force_full.data(), acc_full.data());
-    apply_gravity_compensation(robot, d);
-    for (int j = 0; j < kPlanJoints; ++j) {
-      const auto ju = std::size_t(j);
-      const int dof = robot.joint_dof_adr[ju];
-      d->qfrc_applied[dof] += joint_damping[ju] * qd_des[j] + force_full[std::size_t(dof)];
-    }
-
-    // stems hold the fruits that are neither held nor detached
-    for (std::size_t o = 0; o < objects.size(); ++o) {
-      if (!on_stem[o]) continue;
-      mjtNum* xfrc = d->xfrc_applied + 6 * objects[o].body;
-      if (int(o) == held || detached[o]) {
-        std::fill(xfrc, xfrc + 6, 0.0);
-      } else {
-        stems[o].apply(m, d, objects[o]);
-      }
-    }
-
-    // one checked physics step
-    const auto t_step = Clock::now();
-    StepResult step;
-    try {
-      step = step_checked(m, d);
-    } catch (const MujocoError& e) {
-      // MuJoCo's state is undefined after mju_error: stop, and start over from a fresh mjData
-      result.physics_ms += elapsed_ms(t_step);
-      result.unstable = true;
-      result.unstable_message = std::string(e.what()) + " at t = " + fmt(t) + " s";
-      data = make_data(*model);
-      d = data.get();
-      break;
-    }
-    result.physics_ms += elapsed_ms(t_step);
-    result.n_steps += step.n_steps;
-    for (int j = 0; j < kPlanJoints; ++j) {
-      const double v = std::abs(d->qvel[robot.joint_dof_adr[std::size_t(j)]]);
-      result.peak_joint_speed(j) = std::max(result.peak_joint_speed(j), v);
-    }
-    if (!step.ok()) {
-      result.unstable = true;
-      result.unstable_message = step.message;
-      break;
-    }
-
-    // kinematics at the new state, then the held object follows the grasp site
-    mj_kinematics(m, d);
-    const Eigen::Vector3d p_site = detail::site_position(d, robot.grasp_site);
-    const Eigen::Quaterniond q_site = detail::site_orientation(d, robot.grasp_site);
-    if (held >= 0) {
-      const auto hu = std::size_t(held);
-      attachment.carry(d, objects[hu], p_site, q_site, h);
-      if (on_stem[hu] && !detached[hu] &&
-          (detail::object_position(d, objects[hu]) - stems[hu].anchor).norm() >
-              detail::kDetachDistance) {
-        detached[hu] = true;
-        detach_time[hu] = d->time;
-        event_log.push_back("detached " + objects[hu].name + " at t " + fmt(d->time, 2));
-      }
-    }
-    record_samples(d->time);
-    record_frame(false);
-
-    // the contact rule (the contact list and its forces are of the step's start state)
-    contact_rule.observe(m, d, t, held);
-
-    // goal monitors (object sites from the object's current qpos)
-    const double t_now = d->time;
-    const int segment = t_now <= interp.duration() ? segment_of(t_now) : -1;
-    if (trowel >= 0 && trowel_tip_site >= 0 && segment == digging_segment) {
-      const Eigen::Vector3d tip =
-          detail::object_site_position(m, d, objects[std::size_t(trowel)], trowel_tip_site);
-      dig_min_tip_z = std::min(dig_min_tip_z, tip.z());
-      if (tip.z() < soil_z) dig_best_dist = std::min(dig_best_dist, horizontal_distance(tip, target));
-    }
-    if (can >= 0 && can_spout_site >= 0 && segment == irrigation_segment) {
-      const FreeObject& obj = objects[std::size_t(can)];
-      const double tilt = tilt_from_vertical(detail::object_orientation(d, obj));
-      pour_max_tilt = std::max(pour_max_tilt, tilt);
-      if (tilt > kPourTilt) {
-        const Eigen::Vector3d spout = detail::object_site_position(m, d, obj, can_spout_site);
-        pour_time += h;
-        pour_min_dist = std::min(pour_min_dist, horizontal_distance(spout, target));
-        pour_spilled = std::max(pour_spilled, soil_box.violation(Eigen::Vector3d(spout.x(), spout.y(), soil_z)));
-      }
-    }
-
-    // the episode has failed: nothing after this changes that
-    if (stop_tracking_tol > 0.0 && next_sample > plan.key_sample &&
-        (contact_rule.collided() || result.max_tracking_error > stop_tracking_tol)) {
-      result.stopped_at = d->time;
-      break;
+/// Closes the hand on the object nearest to the finger pads' axis, if it lies between the pads.
+void Executor::Impl::grasp(Episode& e, double t) {
+  const mjData* d = data.get();
+  const Eigen::Vector3d p_site = detail::site_position(d, robot.grasp_site);
+  const Eigen::Quaterniond q_site = detail::site_orientation(d, robot.grasp_site);
+  e.hand_closed = true;
+  const Eigen::Vector3d axis = q_site * Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d a = p_site - 0.01 * axis, b = p_site + 0.10 * axis;
+  int nearest = -1;
+  double nearest_dist = std::numeric_limits<double>::infinity();
+  for (std::size_t o = 0; o < objects.size(); ++o) {
+    const double dist = distance_to_segment(detail::grasp_point(d, objects[o]), a, b);
+    if (dist < nearest_dist) {
+      nearest_dist = dist;
+      nearest = int(o);
     }
   }
-
-  // goal
-  std::ostringstream detail_out;
-  const double tol = task.position_tolerance;
-  bool goal = false;
-  if (result.unstable) {
-    detail_out << "unstable: " << result.unstable_message;
-  } else if (result.stopped_at >= 0.0) {
-    detail_out << "stopped at t = " << fmt(result.stopped_at) << " s: "
-               << (contact_rule.collided() ? "a collision" : "tracking error " + fmt(result.max_tracking_error) + " m");
-  } else if (task.name == "digging" && trowel >= 0) {
-    const bool dug = dig_best_dist <= tol;
-    // back in the rack: the blade's tip in the cup (the trowel may lean on the cup's wall)
-    const Eigen::Vector3d tip =
-        detail::object_site_position(m, d, objects[std::size_t(trowel)], trowel_tip_site);
-    const double rack_dist = has_rack ? horizontal_distance(tip, rack_pos) : 0.0;
-    const bool put_back = held != trowel && rack_dist <= kPutBackTol && tip.z() > rack_cup_floor_z &&
-                          tip.z() < rack_cup_top_z;
-    goal = dug && put_back;
-    detail_out << "trowel tip lowest z " << fmt(dig_min_tip_z) << " m (soil " << fmt(soil_z, 2)
-               << "), below the soil " << (std::isfinite(dig_best_dist) ? fmt(dig_best_dist) : "never")
-               << " m from the target (tol " << fmt(tol, 2) << "); tip ends " << fmt(rack_dist)
-               << " m from the rack at z " << fmt(tip.z()) << (put_back ? " (in the rack)" : " (not in the rack)");
-  } else if (task.name == "seeding" && seed >= 0) {
-    const Eigen::Vector3d p = detail::object_position(d, objects[std::size_t(seed)]);
-    const double dist = horizontal_distance(p, target);
-    goal = held != seed && dist <= tol && p.z() < kSeedOnSoilZ && p.z() > soil_z - 0.01;
-    detail_out << "seed " << fmt(dist) << " m from the hole (tol " << fmt(tol, 2) << ") at z "
-               << fmt(p.z());
-  } else if (task.name == "irrigation" && can >= 0) {
-    const bool poured = pour_time > 0.0 && pour_min_dist <= tol && pour_spilled == 0.0;
-    const FreeObject& obj = objects[std::size_t(can)];
-    const Eigen::Vector3d p = detail::object_position(d, obj);
-    const double stand_dist = has_stand ? horizontal_distance(p, stand_pos) : 0.0;
-    const double can_tilt = tilt_from_vertical(detail::object_orientation(d, obj));
-    const bool put_back = held != can && stand_dist <= kPutBackTol &&
-                          std::abs(p.z() - stand_top_z) < 0.02 && can_tilt < 0.1;
-    goal = poured && put_back;
-    detail_out << "poured " << fmt(pour_time, 2) << " s (tilt > " << fmt(kPourTilt, 2)
-               << " rad, max " << fmt(pour_max_tilt) << "), the rose passed "
-               << (std::isfinite(pour_min_dist) ? fmt(pour_min_dist) : "never") << " m from the seeds (tol " << fmt(tol, 2)
-               << ")" << (pour_spilled > 0.0 ? ", and poured up to " + fmt(pour_spilled) + " m off the soil" : std::string())
-               << "; can ends " << fmt(stand_dist)
-               << " m from the stand at z " << fmt(p.z()) << (put_back ? " (back)" : " (not back)");
-  } else if (task.name == "harvesting" && task_object >= 0 && has_crate) {
-    const auto o = std::size_t(task_object);
-    const Eigen::Vector3d p = detail::object_position(d, objects[o]);
-    const Eigen::Vector3d rel = p - crate_pos;
-    // inner box: walls at +-0.145 x +-0.105 (0.005 thick), floor 0.30, walls to 0.40
-    const bool inside = std::abs(rel.x()) < 0.14 && std::abs(rel.y()) < 0.10 && p.z() > 0.30 &&
-                        p.z() < 0.40;
-    goal = detached[o] && inside && held != task_object;
-    detail_out << objects[o].name << (detached[o] ? " detached at t " + fmt(detach_time[o], 2)
-                                                  : std::string(" never detached"))
-               << ", ends at (" << fmt(p.x()) << ", " << fmt(p.y()) << ", " << fmt(p.z()) << ") "
-               << (inside ? "inside" : "outside") << " the crate";
+  e.finger_grip = 0.0;  // closed on nothing
+  if (nearest >= 0 && nearest_dist <= kCaptureRadius) {
+    e.held = nearest;
+    const FreeObject& obj = objects[std::size_t(nearest)];
+    e.attachment.attach(d, obj, p_site, q_site);
+    e.finger_grip = std::max(0.0, obj.grip_half_width - kFingerSqueeze);
+    e.event_log.push_back("grasped " + obj.name + " at t " + fmt(t, 2));
   } else {
-    detail_out << "no goal check for task '" << task.name << "' in this scene";
+    e.event_log.push_back("grasp at t " + fmt(t, 2) + " closed on nothing (nearest object " +
+                          (nearest >= 0 ? fmt(nearest_dist) + " m" : std::string("none")) + " from the pads)");
   }
-  if (!event_log.empty()) {
-    detail_out << " [";
-    for (std::size_t i = 0; i < event_log.size(); ++i) detail_out << (i ? "; " : "") << event_log[i];
-    detail_out << "]";
+}
+
+/// Finger targets: the grip while closed, else pre-shaped (home width once homing).
+void Executor::Impl::set_fingers(const Episode& e, double t) {
+  double finger = e.finger_preshape;
+  if (e.hand_closed) {
+    finger = e.finger_grip;
+  } else if (t > e.homing_from) {
+    finger = kRobotHome[kFingerRight];
   }
-  if (frame_fps > 0.0 && (result.frames.empty() || result.frames.back().t < d->time)) record_frame(true);
-  result.goal_met = goal;
-  if (task_object >= 0) {
-    result.detached = detached[std::size_t(task_object)];
-    result.object_final = detail::object_position(d, objects[std::size_t(task_object)]);
+  data->ctrl[robot.actuator_id[kFingerRight]] = finger;
+  data->ctrl[robot.actuator_id[kFingerLeft]] = finger;
+}
+
+/// Servo targets at time t, and the feedforward (see executor.h).
+void Executor::Impl::set_servo_targets(const Episode& e, double t) {
+  mjData* d = data.get();
+  double q_des[kPlanJoints], qd_des[kPlanJoints], qdd_des[kPlanJoints];
+  e.interp.eval(t, q_des, qd_des, qdd_des);
+  std::fill(acc_full.begin(), acc_full.end(), 0.0);
+  for (int j = 0; j < kPlanJoints; ++j) {
+    d->ctrl[robot.actuator_id[std::size_t(j)]] = q_des[j] + servo_lead[std::size_t(j)] * qd_des[j];
+    acc_full[std::size_t(robot.joint_dof_adr[std::size_t(j)])] = qdd_des[j];
   }
-  result.goal_detail = detail_out.str();
+  mj_mulM(m, d, force_full.data(), acc_full.data());
+  apply_gravity_compensation(robot, d);
+  for (int j = 0; j < kPlanJoints; ++j) {
+    const auto ju = std::size_t(j);
+    const int dof = robot.joint_dof_adr[ju];
+    d->qfrc_applied[dof] += joint_damping[ju] * qd_des[j] + force_full[std::size_t(dof)];
+  }
+}
+
+/// Stems hold the fruits that are neither held nor detached.
+void Executor::Impl::apply_stems(const Episode& e) {
+  mjData* d = data.get();
+  for (std::size_t o = 0; o < objects.size(); ++o) {
+    if (!e.on_stem[o]) continue;
+    mjtNum* xfrc = d->xfrc_applied + 6 * objects[o].body;
+    if (int(o) == e.held || e.detached[o]) {
+      std::fill(xfrc, xfrc + 6, 0.0);
+    } else {
+      e.stems[o].apply(m, d, objects[o]);
+    }
+  }
+}
+
+/// One checked physics step from time t; false: the run is unstable and stops.
+bool Executor::Impl::step(Episode& e, double t) {
+  ExecutionResult& result = e.result;
+  const auto t_step = Clock::now();
+  StepResult s;
+  try {
+    s = step_checked(m, data.get());
+  } catch (const MujocoError& err) {
+    // MuJoCo's state is undefined after mju_error: stop, and start over from a fresh mjData
+    result.physics_ms += elapsed_ms(t_step);
+    result.unstable = true;
+    result.unstable_message = std::string(err.what()) + " at t = " + fmt(t) + " s";
+    data = make_data(*model);
+    return false;
+  }
+  result.physics_ms += elapsed_ms(t_step);
+  result.n_steps += s.n_steps;
+  for (int j = 0; j < kPlanJoints; ++j) {
+    const double v = std::abs(data->qvel[robot.joint_dof_adr[std::size_t(j)]]);
+    result.peak_joint_speed(j) = std::max(result.peak_joint_speed(j), v);
+  }
+  if (!s.ok()) {
+    result.unstable = true;
+    result.unstable_message = s.message;
+    return false;
+  }
+  return true;
+}
+
+/// Kinematics at the new state, then the held object follows the grasp site (and a fruit pulled
+/// far enough comes off its stem).
+void Executor::Impl::carry_held_object(Episode& e) {
+  mjData* d = data.get();
+  mj_kinematics(m, d);
+  if (e.held < 0) return;
+  const auto hu = std::size_t(e.held);
+  const Eigen::Vector3d p_site = detail::site_position(d, robot.grasp_site);
+  const Eigen::Quaterniond q_site = detail::site_orientation(d, robot.grasp_site);
+  e.attachment.carry(d, objects[hu], p_site, q_site, m->opt.timestep);
+  if (e.on_stem[hu] && !e.detached[hu] &&
+      (detail::object_position(d, objects[hu]) - e.stems[hu].anchor).norm() > detail::kDetachDistance) {
+    e.detached[hu] = true;
+    e.detach_time[hu] = d->time;
+    e.event_log.push_back("detached " + objects[hu].name + " at t " + fmt(d->time, 2));
+  }
+}
+
+/// The executed tool at every plan sample up to t_now, and the tracking error there.
+void Executor::Impl::record_samples(Episode& e, double t_now) {
+  const mjData* d = data.get();
+  while (e.next_sample < e.n && t_now >= e.plan.t(e.next_sample) - 1e-9) {
+    const Eigen::Vector3d p = detail::site_position(d, robot.grasp_site);
+    const Eigen::Quaterniond q = detail::site_orientation(d, robot.grasp_site);
+    e.result.executed_tool.values.row(e.next_sample) << p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z();
+    const Eigen::Vector3d planned = e.plan.tool.row(e.next_sample).transpose();
+    e.result.max_tracking_error = std::max(e.result.max_tracking_error, (p - planned).norm());
+    ++e.next_sample;
+  }
+}
+
+/// A state frame every 1/frame_fps of simulated time (and the `last` one).
+void Executor::Impl::record_frame(Episode& e, bool last) {
+  const mjData* d = data.get();
+  if (frame_fps <= 0.0 || (!last && d->time < e.next_frame_t - 1e-9)) return;
+  e.result.frames.push_back({d->time, std::vector<double>(d->qpos, d->qpos + m->nq)});
+  e.next_frame_t += 1.0 / frame_fps;
+}
+
+/// The episode has failed past its key sample: nothing after this changes that.
+bool Executor::Impl::has_failed(const Episode& e) const {
+  return stop_tracking_tol > 0.0 && e.next_sample > e.plan.key_sample &&
+         (contact_rule.collided() || e.result.max_tracking_error > stop_tracking_tol);
+}
+
+/// goal_met, and goal_detail: why the run stopped early, or the goal's verdict; then the events.
+void Executor::Impl::judge(Episode& e) const {
+  ExecutionResult& result = e.result;
+  std::string detail;
+  if (result.unstable) {
+    detail = "unstable: " + result.unstable_message;
+  } else if (result.stopped_at >= 0.0) {
+    detail = "stopped at t = " + fmt(result.stopped_at) + " s: " +
+             (contact_rule.collided() ? "a collision" : "tracking error " + fmt(result.max_tracking_error) + " m");
+  } else {
+    const GoalVerdict verdict = goal->judge({data.get(), e.held, e.detached, e.detach_time});
+    result.goal_met = verdict.met;
+    detail = verdict.detail;
+  }
+  if (!e.event_log.empty()) {
+    detail += " [";
+    for (std::size_t i = 0; i < e.event_log.size(); ++i) detail += (i ? "; " : "") + e.event_log[i];
+    detail += "]";
+  }
+  result.goal_detail = detail;
+}
+
+/// The result: the goal, the last frame, the task object's end, the contacts.
+void Executor::Impl::finish(Episode& e) {
+  ExecutionResult& result = e.result;
+  const mjData* d = data.get();
+  judge(e);
+  if (frame_fps > 0.0 && (result.frames.empty() || result.frames.back().t < d->time)) record_frame(e, true);
+  if (e.task_object >= 0) {
+    result.detached = e.detached[std::size_t(e.task_object)];
+    result.object_final = detail::object_position(d, objects[std::size_t(e.task_object)]);
+  }
   result.contacts = contact_rule.contacts();
   result.collisions = contact_rule.collisions();
   // an unstable run keeps only the samples it reached
-  if (next_sample < n) {
-    result.executed_tool.t.conservativeResize(next_sample);
-    result.executed_tool.values.conservativeResize(next_sample, 7);
+  if (e.next_sample < e.n) {
+    result.executed_tool.t.conservativeResize(e.next_sample);
+    result.executed_tool.values.conservativeResize(e.next_sample, 7);
   }
-  result.total_ms = elapsed_ms(t_start);
-  return result;
 }
 
 }  // namespace furrow::sim

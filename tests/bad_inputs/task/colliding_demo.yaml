@@ -65,3 +65,4 @@ demonstrator:
   encoder_noise_arm_rad: 5.0e-5    # ~ the quantisation of a 17-bit absolute encoder (4.8e-5)
   encoder_noise_torso_m: 1.0e-5    # the lift column's linear encoder
   yaw_offset_rad: 0.0          # the hand faces the point it heads for
+goal: {type: seed_in_hole, max_z_m: 0.53, below_soil_m: 0.01}

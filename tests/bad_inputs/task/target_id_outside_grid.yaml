@@ -41,3 +41,4 @@ demonstrator:
   encoder_noise_arm_rad: 5.0e-5
   encoder_noise_torso_m: 1.0e-5
   yaw_offset_rad: 0.0
+goal: {type: seed_in_hole, max_z_m: 0.53, below_soil_m: 0.01}

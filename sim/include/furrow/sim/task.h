@@ -1,7 +1,7 @@
 #pragma once
 /// \file task.h
 /// A task definition: the paper's subtasks as segments, the 5 x 5 target grid, the workspace
-/// box, tolerances and the simulated demonstrator's parameters. Plain data, read from
+/// box, tolerances, the goal and the simulated demonstrator's parameters. Plain data, read from
 /// models/tasks/<task>.yaml by furrow::io::load_task (experiments/task_yaml.h).
 ///
 /// All positions are of `gripper_grasping_frame` in `base_footprint` [m]. A pose is either the
@@ -82,6 +82,15 @@ struct DemonstratorParams {
   double yaw_offset = 0.0;            ///< tool yaw relative to the radial direction [rad]
 };
 
+/// A task's goal: a registered goal type (goal_types.h) and its parameters, each with its
+/// reason beside it in YAML. How the goal is measured: sim/src/goals/<type>.cc.
+struct GoalSpec {
+  std::string type;                          ///< e.g. fruit_in_crate
+  std::map<std::string, double> numbers;     ///< its numeric parameters, by name
+  std::map<std::string, Box> boxes;          ///< its box parameters, by name
+  std::map<std::string, std::string> segments;  ///< its segment parameters: a segment's name
+};
+
 /// A whole task.
 struct TaskSpec {
   std::string name;    ///< digging, seeding, irrigation, harvesting
@@ -104,6 +113,7 @@ struct TaskSpec {
   std::map<std::string, Eigen::Vector3d> poses;  ///< fixed poses by name [m]
   std::vector<SegmentSpec> segments;
   std::vector<IntendedContact> intended_contacts;
+  GoalSpec goal;
   DemonstratorParams demonstrator;
 
   int n_targets() const { return rows * columns; }
