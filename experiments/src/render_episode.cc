@@ -21,6 +21,7 @@
 #include "furrow/experiments/task_yaml.h"
 #include "furrow/kinematics/ik.h"
 #include "furrow/planner/error.h"
+#include "furrow/sim/goal_types.h"
 #include "furrow/sim/model.h"
 
 namespace furrow::render {
@@ -117,7 +118,7 @@ RenderedEpisode render_result(const episode::EpisodeResult& result, const sim::T
     overlay.executed = out.executed;
     overlay.has_object_final = out.executed;
     overlay.object_final = result.execution.object_final;
-    overlay.object_goal_is_target = task.name == "seeding";  // the seed's goal is the hole at the target
+    overlay.object_goal_is_target = sim::goal_object_at_target(task.goal);  // seeding: the hole
     const double duration = result.plan.tool.n_samples() > 1 ? result.plan.tool.duration() : 0.0;
     const std::vector<sim::StateFrame> frames =
         out.executed ? result.execution.frames : sim::home_frames(model, duration, settings.fps);
