@@ -177,6 +177,11 @@ cases:
   input: task/unknown_event.yaml
   args: demos --task {in}/task/unknown_event.yaml --out {out}/demos
   expect: ["unknown_event.yaml:", "key 'segments[0].to.event'", "got 'grab'"]
+- name: task_unknown_goal_type
+  kind: task
+  input: task/unknown_goal_type.yaml
+  args: demos --task {in}/task/unknown_goal_type.yaml --out {out}/demos
+  expect: ["unknown_goal_type.yaml:45", "key 'goal.type'", "unknown goal type 'seed_in_bed'"]
 - name: task_same_boundary_targets
   kind: task
   input: task/same_boundary_targets.yaml
