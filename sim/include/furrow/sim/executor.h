@@ -32,6 +32,10 @@
 ///    the held object; the task's intended contacts never count).
 ///  - After the plan's last sample the servos hold it for kSettleTime so that released objects
 ///    come to rest before the goal is evaluated.
+///  - Goal: the task file names its goal type and parameters (TaskSpec::goal, goal_types.h);
+///    sim/src/goals/<type>.cc finds its landmarks in the scene, watches every step (the trowel's
+///    tip in the soil, the can pouring) and judges the end state (the trowel back in its rack,
+///    the seed in the hole, the fruit in the crate).
 
 #include <Eigen/Core>
 #include <memory>
@@ -91,7 +95,7 @@ struct ExecutionResult {
   bool goal_met = false;          ///< the task's goal (see goal_detail)
   bool detached = false;          ///< harvesting: the task's fruit came off its stem
   Eigen::Vector3d object_final = Eigen::Vector3d::Zero();  ///< task object's final position [m]
-  std::string goal_detail;        ///< what was measured, e.g. "seed 0.004 m from the hole"
+  std::string goal_detail;        ///< what was measured, e.g. "seed 0.004 m from the hole" (sim/src/goals/)
   Trajectory executed_tool;       ///< t,x,y,z,qw,qx,qy,qz of the grasp site at the plan's rate
   std::vector<StateFrame> frames; ///< every 1/fps of simulated time (Executor::record_frames)
   double stopped_at = -1.0;       ///< the time stop_at_failure stopped the run [s]; -1: it did not

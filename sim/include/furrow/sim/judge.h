@@ -5,7 +5,8 @@
 ///   unstable   MuJoCo warned or went non-finite (the run stopped there)
 ///   collision  a contact broke the contact rule (contacts.h)
 ///   tracking   the grasp site left the plan by more than kTrackingTol
-///   goal       the task's goal was not met (executor.h says what each task measures)
+///   goal       the task's goal was not met (the task file names its goal type; what each
+///              type measures: sim/src/goals/<type>.cc)
 /// After the key pose, an execution stops at its first collision or tracking failure
 /// (Executor::stop_at_failure); an episode with both names the collision, whichever came first.
 
