@@ -13,6 +13,7 @@
 #include <set>
 #include <tuple>
 
+#include "furrow/experiments/episode_judge.h"
 #include "furrow/experiments/external_method.h"
 #include "furrow/experiments/files.h"
 #include "furrow/kinematics/ik.h"
@@ -700,33 +701,29 @@ struct EpisodeRunner::Impl {
     r.plan = spec.method == kReplay ? replay_plan(truth) : plan(spec, target, nullptr);
     r.plan_ms = ms_since(t0) - r.plan.ik_ms;
     r.ik_ms = r.plan.ik_ms;
-    if (!judge_plan(spec, truth, r, wait)) return std::nullopt;
+    if (!judge(spec, truth, r, wait)) return std::nullopt;
     r.total_ms = ms_since(t0);
     return r;
   }
 
   /// The verdicts of a plan in `r.plan`, then its execution: false when `wait` is false and
   /// another runner is executing the same plan right now.
-  bool judge_plan(const MethodSpec& spec, const sim::Demonstration& truth, EpisodeResult& r, bool wait) {
+  bool judge(const MethodSpec& spec, const sim::Demonstration& truth, EpisodeResult& r, bool wait) {
     const TaskPlan& p = r.plan;
     r.n_warnings = static_cast<int>(p.warnings.size());
     r.extrapolated = p.extrapolated;
-    const auto finish = [&](const std::string& reason, const std::string& detail) {
-      r.reason = reason;
-      r.detail = detail;
-      r.success = reason.empty();
+    const auto finish = [&](const sim::Verdict& v) {
+      r.reason = v.reason;
+      r.detail = v.detail;
+      r.success = v.success();
       return true;
     };
-    if (!p.method_error.empty()) return finish("method-error", p.method_error);
-    if (!p.degenerate.empty()) return finish("degenerate", p.degenerate);
-    measure(task, p, truth, r);
+    if (has_samples(p)) measure(task, p, truth, r);
     r.paper_success = p.paper_success;
     r.max_workspace_violation = p.max_workspace_violation;
     // the guard clamps a built-in method's hand paths; an external method's plan is as it gave it
-    if (!p.paper_success && !(spec.workspace_guard && spec.method != kExternal)) {
-      return finish("workspace", "the plan leaves the workspace box by " + num(p.max_workspace_violation) + " m");
-    }
-    if (!p.ik_reason.empty()) return finish(p.ik_reason, p.ik_detail);
+    const bool guarded = spec.workspace_guard && spec.method != kExternal;
+    if (const sim::Verdict v = judge_plan(p, guarded); !v.success()) return finish(v);
 
     // what follows depends on the joint plan alone: an identical plan (bytes) gives the same
     // outcome (an episode that records frames is always executed)
@@ -749,7 +746,7 @@ struct EpisodeRunner::Impl {
     r.n_collisions = o.n_collisions;
     r.contact = o.contact;
     r.execution = o.execution;
-    return finish(o.verdict.reason, o.verdict.detail);
+    return finish(o.verdict);
   }
 
   /// The joint plan's bytes (samples, events, segments) and the target that places the objects.
@@ -848,7 +845,7 @@ EpisodeResult EpisodeRunner::run_plan(const std::string& label, const TaskPlan& 
   r.target = target;
   r.plan = plan;
   r.ik_ms = plan.ik_ms;
-  impl_->judge_plan(MethodSpec(label), truth, r, true);
+  impl_->judge(MethodSpec(label), truth, r, true);
   return r;
 }
 

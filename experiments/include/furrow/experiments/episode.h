@@ -22,14 +22,7 @@
 ///
 /// `replay` executes the target's own recorded joints as they are: the ceiling of every method.
 ///
-/// Success, paper Sec. IV.B.1 and DESIGN.md, first failure wins:
-///   method-error an external method gave no plan, or a malformed one (its stderr's last line)
-///   degenerate   a conventional fit is undefined (a demo DoF with g == y0)
-///   workspace    a planned sample outside the task's workspace box (the paper's own rule,
-///                reported alone as paper_success)
-///   ik           a planned sample the arm cannot follow (reach, or a joint faster than its limit)
-///   joint-limit  ... because a joint is pinned at its limit
-///   then the execution's verdict (sim/judge.h): unstable, collision, tracking, goal.
+/// Success, paper Sec. IV.B.1 and DESIGN.md: the failure order is episode_judge.h's.
 
 #include <Eigen/Geometry>
 #include <cmath>
