@@ -1,6 +1,7 @@
 // The episodes.csv schema: one table of columns, and the writer and the parser it drives.
 #include "furrow/experiments/episode_row.h"
 
+#include <algorithm>
 #include <charconv>
 #include <type_traits>
 #include <variant>
@@ -50,6 +51,7 @@ const Column kColumns[] = {
     {"n_warnings", &EpisodeRow::n_warnings},
     {"max_joint_speed_ratio", &EpisodeRow::max_joint_speed_ratio},
     {"contact", &EpisodeRow::contact},
+    {"detail", &EpisodeRow::detail},
 };
 constexpr std::size_t kNumColumns = std::size(kColumns);
 
@@ -122,7 +124,15 @@ EpisodeRow make_row(int session, const MethodSpec& spec, std::uint64_t demo_seed
   row.n_warnings = r.n_warnings;
   row.max_joint_speed_ratio = r.max_joint_speed_ratio;
   row.contact = r.contact;
+  row.detail = csv_text(r.detail);
   return row;
+}
+
+std::string csv_text(const std::string& text) {
+  std::string out = io::printable(text);
+  std::replace(out.begin(), out.end(), ',', ';');
+  if (!out.empty() && std::string("=+-@").find(out.front()) != std::string::npos) out.insert(0, "'");
+  return out;
 }
 
 std::string csv_header() {

@@ -1011,7 +1011,7 @@ cases:
     - "{furrow} run {in}/suite/good_two.yaml --jobs 1 --out {out}/r"
     - "sed -i '3d' {out}/r/journal.csv && sh {in}/tools/journal_line.sh '1,2,seeding,x' >> {out}/r/journal.csv"
   args: run {in}/suite/good_two.yaml --resume --out {out}/r
-  expect: ["{out}/r/journal.csv:3: expected 26 cells (the columns of episodes.csv), got 3 in '2,seeding,x'"]
+  expect: ["{out}/r/journal.csv:3: expected 27 cells (the columns of episodes.csv), got 3 in '2,seeding,x'"]
 - name: journal_index_out_of_range
   kind: journal
   setup:

@@ -45,6 +45,7 @@ EpisodeRow unusual_row() {
   r.n_warnings = 2;
   r.max_joint_speed_ratio = 0.75;
   r.contact = "held:fruit_0/crate_wall";
+  r.detail = csv_text("exited with status 1: ValueError: x, y\n");
   return r;
 }
 
@@ -72,6 +73,7 @@ void expect_same(const EpisodeRow& a, const EpisodeRow& b) {
   EXPECT_EQ(a.extrapolated, b.extrapolated);
   EXPECT_EQ(a.n_warnings, b.n_warnings);
   EXPECT_EQ(a.contact, b.contact);
+  EXPECT_EQ(a.detail, b.detail);
 }
 
 std::string error_of(const std::string& line) {
@@ -89,7 +91,7 @@ TEST(EpisodeRow, TheHeaderIsTheFileFormatOfDocsAndScripts) {
             "session,task,method,db_size,workspace_guard,demo_seed,target_id,target_x,target_y,target_z,"
             "success,paper_success,reason,npe,hli,key_position_error,key_orientation_error,"
             "exec_key_position_error,exec_key_orientation_error,max_workspace_violation,max_tracking_error,"
-            "n_collisions,extrapolated,n_warnings,max_joint_speed_ratio,contact");
+            "n_collisions,extrapolated,n_warnings,max_joint_speed_ratio,contact,detail");
 }
 
 TEST(EpisodeRow, FormattingThenParsingGivesTheRowBackExactly) {
@@ -108,7 +110,10 @@ TEST(EpisodeRow, EachBadCellNamesItsColumnAndValue) {
   const std::vector<std::string> good = io::split(format_row(unusual_row()), ',');
   int checked = 0;
   for (std::size_t i = 0; i < names.size(); ++i) {
-    if (names[i] == "task" || names[i] == "method" || names[i] == "reason" || names[i] == "contact") continue;  // text
+    if (names[i] == "task" || names[i] == "method" || names[i] == "reason" || names[i] == "contact" ||
+        names[i] == "detail") {
+      continue;  // text
+    }
     std::vector<std::string> cells = good;
     cells[i] = "1x";
     std::string line;
@@ -117,7 +122,7 @@ TEST(EpisodeRow, EachBadCellNamesItsColumnAndValue) {
     EXPECT_NE(e.find("episodes.csv:5: column '" + names[i] + "': '1x' is not"), std::string::npos) << e;
     ++checked;
   }
-  EXPECT_EQ(checked, 22);  // every column but the 4 text columns
+  EXPECT_EQ(checked, 22);  // every column but the 5 text columns
 }
 
 /// unusual_row()'s line with the cell of column `name` replaced by `value`.
@@ -132,7 +137,7 @@ std::string with_cell(const std::string& name, const std::string& value) {
 
 TEST(EpisodeRow, RefusesWhatItCouldNotHaveWritten) {
   const std::string line = format_row(unusual_row());
-  EXPECT_NE(error_of(line + ",extra").find("expected 26 cells (the columns of episodes.csv), got 27"), std::string::npos);
+  EXPECT_NE(error_of(line + ",extra").find("expected 27 cells (the columns of episodes.csv), got 28"), std::string::npos);
   EXPECT_NE(error_of("2,seeding").find("got 2 in '2,seeding'"), std::string::npos);
   EXPECT_NE(error_of(with_cell("workspace_guard", "2")).find("column 'workspace_guard': '2' is not 0 or 1"), std::string::npos);
   EXPECT_NE(error_of(with_cell("demo_seed", "-1")).find("column 'demo_seed': '-1' is not a non-negative integer"),
@@ -140,6 +145,9 @@ TEST(EpisodeRow, RefusesWhatItCouldNotHaveWritten) {
   EXPECT_NE(error_of(with_cell("db_size", "9.5")).find("column 'db_size': '9.5' is not an integer"), std::string::npos);
   EXPECT_NE(error_of(with_cell("npe", "")).find("column 'npe': '' is not a number"), std::string::npos);
   EXPECT_EQ(error_of(with_cell("npe", "nan")), "") << "NaN is how a row says 'not measured'";
+  EXPECT_EQ(csv_text("a,b\r\n\xc3\xa9"), "a;b\\x0d\\x0a\\xc3\\xa9");
+  EXPECT_EQ(csv_text("=HYPERLINK(1)"), "'=HYPERLINK(1)");
+  EXPECT_EQ(csv_text("-0.5 m"), "'-0.5 m");
   EpisodeRow comma = unusual_row();
   comma.reason = "a,b";
   EXPECT_THROW(format_row(comma), Error);

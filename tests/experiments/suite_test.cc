@@ -340,7 +340,11 @@ TEST(Suite, AnExternalMethodRunsBesideTheBuiltInOnesAndItsFailuresAreEpisodes) {
   ASSERT_EQ(by_method["nearest"].size(), 2u);
   for (const auto& [target, row] : by_method["replay"]) EXPECT_EQ(by_method["nearest"][target], row) << "target " << target;
   ASSERT_EQ(by_method["broken"].size(), 2u);
-  for (const auto& [target, row] : by_method["broken"]) EXPECT_NE(row.find(",method-error,"), std::string::npos) << row;
+  for (const auto& [target, row] : by_method["broken"]) {
+    EXPECT_NE(row.find(",method-error,"), std::string::npos) << row;
+    // the detail column keeps what the program said
+    EXPECT_NE(row.find(",'python3' exited with status 1 (stderr: no plan today),"), std::string::npos) << row;
+  }
   // the journal's rows are the suite's episodes: the report is written again (and runs no program)
   const auto report = run_furrow("report " + dir.file("out"));
   EXPECT_EQ(report.exit_code, 0) << report.output;

@@ -5,7 +5,8 @@
 /// episode_row.cc's table, one member here, and its test.
 ///
 /// Formats: integers in decimal, flags 0/1, numbers in their shortest exact form (NaN "nan": not
-/// measured), text as is (it never holds a comma or a line break: names and reasons only).
+/// measured), text as is (it never holds a comma or a line break: names and reasons as they are,
+/// the free text of `detail` through csv_text()).
 
 #include <cmath>
 #include <cstdint>
@@ -39,7 +40,12 @@ struct EpisodeRow {
   int n_warnings = 0;
   double max_joint_speed_ratio = NAN;
   std::string contact;  ///< the first collision's pair, "" if none
+  std::string detail;   ///< what the reason measured: EpisodeResult::detail as csv_text()
 };
+
+/// `text` as a cell of text: control and non-ASCII bytes as \xNN (io::printable), commas as
+/// ';', and a leading = + - @ quoted with ' (so a spreadsheet never reads it as a formula).
+std::string csv_text(const std::string& text);
 
 /// The row of `r`, run as `spec` in `session` on the demonstrations of seed `demo_seed`.
 EpisodeRow make_row(int session, const MethodSpec& spec, std::uint64_t demo_seed, const EpisodeResult& r);
