@@ -2,8 +2,8 @@
 // encoder noise, FK. Target: 2 s or less.
 #include <benchmark/benchmark.h>
 
-#include "furrow/experiments/demos.h"
-#include "furrow/experiments/task_yaml.h"
+#include "furrow/io/demos.h"
+#include "furrow/io/task_yaml.h"
 
 namespace {
 

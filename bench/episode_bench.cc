@@ -2,9 +2,9 @@
 // target, and the breakdown. Target: 50 ms for ~15 s of task time; ratio to bare physics <= 1.5.
 #include <benchmark/benchmark.h>
 
-#include "furrow/experiments/demos.h"
-#include "furrow/experiments/episode.h"
-#include "furrow/experiments/task_yaml.h"
+#include "furrow/io/demos.h"
+#include "furrow/episode/episode_runner.h"
+#include "furrow/io/task_yaml.h"
 #include "furrow/sim/model.h"
 
 namespace {

@@ -8,8 +8,8 @@
 
 #include <string>
 
-#include "furrow/experiments/demos.h"
-#include "furrow/experiments/task_yaml.h"
+#include "furrow/io/demos.h"
+#include "furrow/io/task_yaml.h"
 
 namespace {
 

@@ -7,7 +7,6 @@ endif()
 foreach(target csv suite_yaml task_yaml dmp_json journal merge urdf mjcf)
   add_executable(fuzz_${target} fuzz_${target}.cc)
   target_link_libraries(fuzz_${target} PRIVATE furrow_experiments furrow_warnings)
-  target_include_directories(fuzz_${target} PRIVATE ${PROJECT_SOURCE_DIR}/experiments/src)  # suite_results.h
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   set_target_properties(fuzz_${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 endforeach()

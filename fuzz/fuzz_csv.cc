@@ -1,5 +1,5 @@
 // Fuzzes the trajectory CSV reader (io::read_trajectory_csv: user demonstrations, demos' files).
-#include "furrow/experiments/csv.h"
+#include "furrow/io/csv.h"
 #include "fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

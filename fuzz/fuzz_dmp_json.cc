@@ -1,5 +1,5 @@
 // Fuzzes the DMP model loader (io::load_dmp: the JSON that `furrow dmp fit` writes).
-#include "furrow/experiments/dmp_json.h"
+#include "furrow/io/dmp_json.h"
 #include "fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

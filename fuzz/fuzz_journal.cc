@@ -1,9 +1,9 @@
 // Fuzzes the journal reader (journal::parse with the episodes.csv row parser: --resume, merge and
 // report read journal.csv this way). A journal it accepts must read back the same after being
 // written again line by line, and a row it accepts must read back the same once formatted.
-#include "furrow/experiments/journal.h"
+#include "furrow/suite/journal.h"
 #include "fuzz_input.h"
-#include "furrow/experiments/episode_row.h"
+#include "furrow/episode/episode_row.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -4,8 +4,8 @@
 // furrow::Error; a merge that succeeds must hold both episodes.
 #include <filesystem>
 
-#include "furrow/experiments/files.h"
-#include "furrow/experiments/suite.h"
+#include "furrow/io/files.h"
+#include "furrow/suite/suite.h"
 #include "fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

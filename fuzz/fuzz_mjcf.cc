@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "furrow/experiments/model_check.h"
+#include "furrow/io/model_check.h"
 #include "fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

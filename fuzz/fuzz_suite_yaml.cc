@@ -1,5 +1,5 @@
 // Fuzzes the suite loader (suite::load_suite: models/suites/*.yaml and the user's own suites).
-#include "furrow/experiments/suite.h"
+#include "furrow/suite/suite.h"
 #include "fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

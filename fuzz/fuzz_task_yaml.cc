@@ -1,5 +1,5 @@
 // Fuzzes the task loader (io::load_task: models/tasks/*.yaml and the user's own task files).
-#include "furrow/experiments/task_yaml.h"
+#include "furrow/io/task_yaml.h"
 #include "fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

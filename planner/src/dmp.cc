@@ -4,18 +4,13 @@
 #include <string>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "furrow/planner/format.h"
 #include "furrow/planner/quaternion.h"
 
 namespace furrow::dmp {
 namespace {
 
 constexpr int kMinSamples = 10;
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.9g", v);
-  return buf;
-}
 
 /// First and second derivatives of uniformly sampled y, second-order accurate everywhere
 /// (central differences inside, one-sided three/four-point stencils at the ends).
@@ -127,18 +122,18 @@ std::string to_bytes(const DmpParams& p) {
 void DmpParams::validate() const {
   const int n = n_dofs();
   const auto field = [](const std::string& what) { throw Error("DMP " + what); };
-  if (!(tau > 0.0) || !std::isfinite(tau)) field("tau " + num(tau) + " [s] must be > 0");
-  if (!(dt > 0.0) || !std::isfinite(dt)) field("dt " + num(dt) + " [s] must be > 0");
+  if (!(tau > 0.0) || !std::isfinite(tau)) field("tau " + format_sig(tau, 9) + " [s] must be > 0");
+  if (!(dt > 0.0) || !std::isfinite(dt)) field("dt " + format_sig(dt, 9) + " [s] must be > 0");
   for (const auto& [name, gain] : {std::pair<const char*, double>{"alpha_y", alpha_y}, {"beta_y", beta_y}, {"alpha_x", alpha_x}}) {
-    if (!(gain > 0.0) || !std::isfinite(gain)) field(std::string("gain ") + name + " " + num(gain) + " must be > 0");
+    if (!(gain > 0.0) || !std::isfinite(gain)) field(std::string("gain ") + name + " " + format_sig(gain, 9) + " must be > 0");
   }
   if (basis.size() < 2 || basis.widths.size() != basis.centers.size()) {
     field("basis: expected >= 2 kernels with one width each");
   }
   for (int k = 0; k < basis.size(); ++k) {
-    if (!std::isfinite(basis.centers(k))) field("basis: kernel " + std::to_string(k) + " has centre " + num(basis.centers(k)));
+    if (!std::isfinite(basis.centers(k))) field("basis: kernel " + std::to_string(k) + " has centre " + format_sig(basis.centers(k), 9));
     if (!(basis.widths(k) > 0.0) || !std::isfinite(basis.widths(k))) {
-      field("basis: kernel " + std::to_string(k) + " has width " + num(basis.widths(k)) + ", expected > 0");
+      field("basis: kernel " + std::to_string(k) + " has width " + format_sig(basis.widths(k), 9) + ", expected > 0");
     }
   }
   for (int d = 0; d < n; ++d) {
@@ -159,8 +154,8 @@ void DmpParams::validate() const {
           ", got " + std::to_string(weights.rows()) + " x " + std::to_string(weights.cols()));
   }
   for (int d = 0; d < n; ++d) {
-    if (!std::isfinite(y0(d))) field("y0 of DoF '" + dof_names[d] + "' is " + num(y0(d)));
-    if (!std::isfinite(g(d))) field("goal of DoF '" + dof_names[d] + "' is " + num(g(d)));
+    if (!std::isfinite(y0(d))) field("y0 of DoF '" + dof_names[d] + "' is " + format_sig(y0(d), 9));
+    if (!std::isfinite(g(d))) field("goal of DoF '" + dof_names[d] + "' is " + format_sig(g(d), 9));
   }
   if (!weights.allFinite()) field("weights contain a non-finite value");
   if (has_orientation()) {
@@ -173,8 +168,8 @@ void DmpParams::validate() const {
       field("orientation contains a non-finite value");
     }
     if (std::abs(q0.norm() - 1.0) > 1e-6 || std::abs(qg.norm() - 1.0) > 1e-6) {
-      field("start/goal quaternion is not unit (|q0| = " + num(q0.norm()) + ", |qg| = " +
-            num(qg.norm()) + ")");
+      field("start/goal quaternion is not unit (|q0| = " + format_sig(q0.norm(), 9) + ", |qg| = " +
+            format_sig(qg.norm(), 9) + ")");
     }
   }
 }
@@ -233,7 +228,7 @@ DmpParams fit(const Trajectory& demo, const DmpConfig& config) {
     }
     if (p.formulation == Formulation::kIjspeert && std::abs(amplitude) < kDegenerateAmplitude) {
       throw DegenerateDofError("DoF '" + p.dof_names[d] + "': start equals goal (" +
-                                   num(p.y0(d)) + "); the Ijspeert scaling x(g - y0) of Eq. 2 is "
+                                   format_sig(p.y0(d), 9) + "); the Ijspeert scaling x(g - y0) of Eq. 2 is "
                                    "undefined there (use --formulation relative or pastor2009)",
                                p.dof_names[d]);
     }
@@ -374,11 +369,11 @@ StepStatus step(const DmpParams& p, DmpState& s) {
 Trajectory rollout(const DmpParams& params, double dt, double duration) {
   params.validate();
   if (duration < 0.0) duration = params.tau;
-  if (!(dt > 0.0) || !std::isfinite(dt)) throw Error("rollout: dt " + num(dt) + " [s] must be > 0");
-  if (!std::isfinite(duration)) throw Error("rollout: duration " + num(duration) + " [s]");
+  if (!(dt > 0.0) || !std::isfinite(dt)) throw Error("rollout: dt " + format_sig(dt, 9) + " [s] must be > 0");
+  if (!std::isfinite(duration)) throw Error("rollout: duration " + format_sig(duration, 9) + " [s]");
   const long n_steps = std::lround(duration / dt);
   if (n_steps < 1 || n_steps > 100'000'000) {
-    throw Error("rollout: duration " + num(duration) + " s at dt " + num(dt) +
+    throw Error("rollout: duration " + format_sig(duration, 9) + " s at dt " + format_sig(dt, 9) +
                 " s gives " + std::to_string(n_steps) + " steps");
   }
 
@@ -400,7 +395,7 @@ Trajectory rollout(const DmpParams& params, double dt, double duration) {
   record(0);
   for (long k = 1; k <= n_steps; ++k) {
     if (step(params, state) != StepStatus::kOk) {
-      throw Error("rollout: non-finite state at t = " + num(state.t) + " s");
+      throw Error("rollout: non-finite state at t = " + format_sig(state.t, 9) + " s");
     }
     record(k);
   }

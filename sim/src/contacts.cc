@@ -4,18 +4,14 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "furrow/planner/format.h"
+
 namespace furrow::sim {
 namespace {
 
 std::string geom_name(const mjModel* m, int g) {
   const char* n = mj_id2name(m, mjOBJ_GEOM, g);
   return n ? n : "geom " + std::to_string(g);
-}
-
-std::string fmt(const char* format, double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), format, v);
-  return buf;
 }
 
 }  // namespace
@@ -31,8 +27,8 @@ const char* to_string(ContactKind kind) {
 
 std::string ContactEvent::describe() const {
   std::string s = geom1 + " against " + geom2 + " (" + to_string(kind) + ", ";
-  if (kind != ContactKind::kHeld) s += fmt("%.3g N, ", force);
-  s += fmt("%.3g mm deep, at t = ", depth * 1000.0) + fmt("%.3g s)", collision ? t_collision : t);
+  if (kind != ContactKind::kHeld) s += format_sig(force, 3) + " N, ";
+  s += format_sig(depth * 1000.0, 3) + " mm deep, at t = " + format_sig(collision ? t_collision : t, 3) + " s)";
   return s;
 }
 

@@ -7,12 +7,13 @@
 
 #include <map>
 
+#include "furrow/planner/error.h"
+#include "furrow/planner/format.h"
+#include "furrow/planner/quaternion.h"
+#include "furrow/planner/random.h"
 #include "furrow/sim/arm_ik.h"
 #include "furrow/sim/executor.h"
 #include "furrow/sim/judge.h"
-#include "furrow/planner/error.h"
-#include "furrow/planner/quaternion.h"
-#include "furrow/planner/random.h"
 
 namespace furrow::sim {
 namespace {
@@ -29,12 +30,6 @@ constexpr double kIkOrientationTol = 1e-3;  // [rad]
 constexpr int kSlowerAttempts = 3;
 /// Samples the hand may take after a path's end to settle onto its knot (0.3 s at 100 Hz).
 constexpr int kSettleSamples = 30;
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.4g", v);
-  return buf;
-}
 
 /// The demonstrator's generator: uniform draws in (0, 1), so Box-Muller never takes log(0).
 class Rng : public SplitMix64 {
@@ -371,9 +366,9 @@ struct Demonstrator::Impl {
       const double out = task.workspace.violation(p);
       if (out > 0.0) {
         throw Error(task.source + ": the demonstration at target " + std::to_string(target_id) +
-                    " leaves the workspace box by " + num(out) + " m at t = " + num(t(k)) +
-                    " s (segment '" + segment_of(d, k) + "', tool at " + num(p.x()) + ", " + num(p.y()) +
-                    ", " + num(p.z()) + ")");
+                    " leaves the workspace box by " + format_sig(out, 4) + " m at t = " + format_sig(t(k), 4) +
+                    " s (segment '" + segment_of(d, k) + "', tool at " + format_sig(p.x(), 4) + ", " + format_sig(p.y(), 4) +
+                    ", " + format_sig(p.z(), 4) + ")");
       }
     }
     return d;
@@ -423,8 +418,8 @@ struct Demonstrator::Impl {
         if (k < n && st.position_residual <= kDemoTransitTol && st.orientation_residual <= kWristGive) continue;
         if (k < n || k == n + kSettleSamples) {
           return task.source + ": the demonstrator cannot reach target " + std::to_string(target_id) + " at t = " +
-                 num((base + k) / dp.rate_hz) + " s (segment '" + name + "'): IK residual " + num(st.position_residual) +
-                 " m, " + num(st.orientation_residual) + " rad" + joints_at_limits(q);
+                 format_sig((base + k) / dp.rate_hz, 4) + " s (segment '" + name + "'): IK residual " + format_sig(st.position_residual, 4) +
+                 " m, " + format_sig(st.orientation_residual, 4) + " rad" + joints_at_limits(q);
         }
       }
       return "";
@@ -470,7 +465,7 @@ struct Demonstrator::Impl {
     const std::optional<Eigen::VectorXd> q = arm.nearest(goal, near);
     if (!q) {
       throw Error(task.source + ": the demonstrator cannot reach a knot of segment '" + segment +
-                  "' at (" + num(k.p.x()) + ", " + num(k.p.y()) + ", " + num(k.p.z()) + ") for target " +
+                  "' at (" + format_sig(k.p.x(), 4) + ", " + format_sig(k.p.y(), 4) + ", " + format_sig(k.p.z(), 4) + ") for target " +
                   std::to_string(target_id));
     }
     return *q;
@@ -600,9 +595,9 @@ Trajectory tool_from_joints(const kinematics::Chain& chain, const Trajectory& jo
     for (int j = 0; j < chain.n_joints(); ++j) {
       q(j) = joints.values(k, column[j]);
       if (!(q(j) >= chain.lower_limits()(j) && q(j) <= chain.upper_limits()(j))) {
-        throw Error(source + ": sample " + std::to_string(k) + " (t = " + num(joints.t(k)) + " s): joint '" +
-                    chain.joints()[j].name + "' = " + num(q(j)) + " outside its limits [" +
-                    num(chain.lower_limits()(j)) + ", " + num(chain.upper_limits()(j)) + "]");
+        throw Error(source + ": sample " + std::to_string(k) + " (t = " + format_sig(joints.t(k), 4) + " s): joint '" +
+                    chain.joints()[j].name + "' = " + format_sig(q(j), 4) + " outside its limits [" +
+                    format_sig(chain.lower_limits()(j), 4) + ", " + format_sig(chain.upper_limits()(j), 4) + "]");
       }
     }
     chain.forward(q, data);

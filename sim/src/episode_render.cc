@@ -9,6 +9,8 @@
 #include <map>
 #include <set>
 
+#include "furrow/planner/format.h"
+
 namespace furrow::sim {
 namespace {
 
@@ -102,12 +104,6 @@ Eigen::Vector3d plan_at(const Trajectory& tr, double t) {
   const int k = static_cast<int>(std::upper_bound(begin, begin + n, t) - begin);  // t(k-1) <= t < t(k)
   const double w = (t - tr.t(k - 1)) / (tr.t(k) - tr.t(k - 1));
   return (1.0 - w) * position(tr, k - 1) + w * position(tr, k);
-}
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
 }
 
 /// Greedy word wrap at `width` characters.
@@ -351,7 +347,7 @@ struct EpisodeRenderer::Impl {
       }
     }
     const double end_t = frames.back().t;
-    const std::string time = "t = " + fmt("%.2f", f.t) + " / " + fmt("%.2f", end_t) + " s";
+    const std::string time = "t = " + format_fixed(f.t, 2) + " / " + format_fixed(end_t, 2) + " s";
     if (tile) {
       o.text.top_left = time + "\n" + segment_label(f.t);
       if (collided) o.text.bottom_left = "contact (red)";
@@ -379,7 +375,7 @@ void EpisodeRenderer::set_episode(const EpisodeOverlay& overlay, const std::vect
   s.frames = frames;
   for (const StateFrame& f : s.frames) {
     if (static_cast<int>(f.qpos.size()) != s.model->nq) {
-      throw furrow::Error(model_source(s.model) + ": frame at t = " + fmt("%.3f", f.t) + " has " +
+      throw furrow::Error(model_source(s.model) + ": frame at t = " + format_fixed(f.t, 3) + " has " +
                           std::to_string(f.qpos.size()) + " qpos values, the model " + std::to_string(s.model->nq));
     }
   }

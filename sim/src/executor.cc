@@ -16,6 +16,7 @@
 
 #include "goals/goal.h"
 #include "held_objects.h"
+#include "furrow/planner/format.h"
 
 namespace furrow::sim {
 namespace {
@@ -31,12 +32,6 @@ constexpr int kFingerLeft = 9;
 
 double elapsed_ms(Clock::time_point since) {
   return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
-}
-
-std::string fmt(double v, int digits = 3) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
 }
 
 /// Cubic Hermite interpolation of the plan with Catmull-Rom knot velocities, and linearly
@@ -258,13 +253,13 @@ ExecutionResult Executor::run(const JointPlan& plan, const Eigen::Vector3d& targ
 
 void Executor::stop_at_failure(double tracking_tolerance) {
   if (!(tracking_tolerance >= 0.0)) {
-    throw furrow::Error("stop_at_failure: expected a tolerance >= 0, got " + fmt(tracking_tolerance));
+    throw furrow::Error("stop_at_failure: expected a tolerance >= 0, got " + format_fixed(tracking_tolerance, 3));
   }
   impl_->stop_tracking_tol = tracking_tolerance;
 }
 
 void Executor::record_frames(double fps) {
-  if (!(fps >= 0.0)) throw furrow::Error("record_frames: expected fps >= 0, got " + fmt(fps));
+  if (!(fps >= 0.0)) throw furrow::Error("record_frames: expected fps >= 0, got " + format_fixed(fps, 3));
   impl_->frame_fps = fps;
 }
 
@@ -295,14 +290,14 @@ std::string check_plan(const JointPlan& plan, const std::string& task) {
     for (int j = 0; j < kPlanJoints; ++j) {
       if (!std::isfinite(plan.q(i, j))) {
         return "non-finite plan value q(" + std::to_string(i) + ", " +
-               kRobotJointNames[std::size_t(j)] + ") at t = " + fmt(plan.t(i)) + " s";
+               kRobotJointNames[std::size_t(j)] + ") at t = " + format_fixed(plan.t(i), 3) + " s";
       }
     }
   }
   const double dt = (plan.t(n - 1) - plan.t(0)) / (n - 1);
   if (!(dt > 0.0) || std::abs(plan.t(0)) > 1e-9) {
-    throw furrow::Error(where + "expected uniform times from 0, got t(0) = " + fmt(plan.t(0)) +
-                        ", dt = " + fmt(dt, 6));
+    throw furrow::Error(where + "expected uniform times from 0, got t(0) = " + format_fixed(plan.t(0), 3) +
+                        ", dt = " + format_fixed(dt, 6));
   }
   return "";
 }
@@ -427,7 +422,7 @@ void Executor::Impl::handle_events(Episode& e, double t) {
     if (ev.name == "grasp" && !e.hand_closed) {
       grasp(e, t);
     } else if (ev.name == "release") {
-      if (e.held >= 0) e.event_log.push_back("released " + objects[std::size_t(e.held)].name + " at t " + fmt(t, 2));
+      if (e.held >= 0) e.event_log.push_back("released " + objects[std::size_t(e.held)].name + " at t " + format_fixed(t, 2));
       e.held = -1;
       e.hand_closed = false;
     }
@@ -458,10 +453,10 @@ void Executor::Impl::grasp(Episode& e, double t) {
     const FreeObject& obj = objects[std::size_t(nearest)];
     e.attachment.attach(d, obj, p_site, q_site);
     e.finger_grip = std::max(0.0, obj.grip_half_width - kFingerSqueeze);
-    e.event_log.push_back("grasped " + obj.name + " at t " + fmt(t, 2));
+    e.event_log.push_back("grasped " + obj.name + " at t " + format_fixed(t, 2));
   } else {
-    e.event_log.push_back("grasp at t " + fmt(t, 2) + " closed on nothing (nearest object " +
-                          (nearest >= 0 ? fmt(nearest_dist) + " m" : std::string("none")) + " from the pads)");
+    e.event_log.push_back("grasp at t " + format_fixed(t, 2) + " closed on nothing (nearest object " +
+                          (nearest >= 0 ? format_fixed(nearest_dist, 3) + " m" : std::string("none")) + " from the pads)");
   }
 }
 
@@ -521,7 +516,7 @@ bool Executor::Impl::step(Episode& e, double t) {
     // MuJoCo's state is undefined after mju_error: stop, and start over from a fresh mjData
     result.physics_ms += elapsed_ms(t_step);
     result.unstable = true;
-    result.unstable_message = std::string(err.what()) + " at t = " + fmt(t) + " s";
+    result.unstable_message = std::string(err.what()) + " at t = " + format_fixed(t, 3) + " s";
     data = make_data(*model);
     return false;
   }
@@ -553,7 +548,7 @@ void Executor::Impl::carry_held_object(Episode& e) {
       (detail::object_position(d, objects[hu]) - e.stems[hu].anchor).norm() > detail::kDetachDistance) {
     e.detached[hu] = true;
     e.detach_time[hu] = d->time;
-    e.event_log.push_back("detached " + objects[hu].name + " at t " + fmt(d->time, 2));
+    e.event_log.push_back("detached " + objects[hu].name + " at t " + format_fixed(d->time, 2));
   }
 }
 
@@ -591,8 +586,8 @@ void Executor::Impl::judge(Episode& e) const {
   if (result.unstable) {
     detail = "unstable: " + result.unstable_message;
   } else if (result.stopped_at >= 0.0) {
-    detail = "stopped at t = " + fmt(result.stopped_at) + " s: " +
-             (contact_rule.collided() ? "a collision" : "tracking error " + fmt(result.max_tracking_error) + " m");
+    detail = "stopped at t = " + format_fixed(result.stopped_at, 3) + " s: " +
+             (contact_rule.collided() ? "a collision" : "tracking error " + format_fixed(result.max_tracking_error, 3) + " m");
   } else {
     const GoalVerdict verdict = goal->judge({data.get(), e.held, e.detached, e.detach_time});
     result.goal_met = verdict.met;

@@ -2,7 +2,8 @@
 #include "furrow/sim/judge.h"
 
 #include <cmath>
-#include <cstdio>
+
+#include "furrow/planner/format.h"
 
 namespace furrow::sim {
 
@@ -10,9 +11,7 @@ Verdict judge(const ExecutionResult& e) {
   if (e.unstable) return {"unstable", e.unstable_message};
   if (!e.collisions.empty()) return {"collision", e.collisions.front().describe()};
   if (e.max_tracking_error > kTrackingTol) {
-    char buf[96];
-    std::snprintf(buf, sizeof(buf), "the grasp site left the plan by %.4g m", e.max_tracking_error);
-    return {"tracking", buf};
+    return {"tracking", "the grasp site left the plan by " + format_sig(e.max_tracking_error, 4) + " m"};
   }
   if (!e.goal_met) return {"goal", e.goal_detail};
   return {"", e.goal_detail};

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "furrow/experiments/csv.h"
+#include "furrow/io/csv.h"
 #include "furrow/planner/metrics.h"
 #include "test_util.h"
 

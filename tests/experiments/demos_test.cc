@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <map>
 
-#include "furrow/experiments/csv.h"
-#include "furrow/experiments/demos.h"
-#include "furrow/experiments/task_yaml.h"
+#include "furrow/io/csv.h"
+#include "furrow/io/demos.h"
+#include "furrow/io/task_yaml.h"
 #include "test_util.h"
 
 namespace furrow {

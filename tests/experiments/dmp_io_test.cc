@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstring>
 
-#include "furrow/experiments/csv.h"
-#include "furrow/experiments/dmp_json.h"
+#include "furrow/io/csv.h"
+#include "furrow/io/dmp_json.h"
 #include "test_util.h"
 
 namespace furrow::io {

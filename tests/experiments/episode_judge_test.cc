@@ -1,6 +1,6 @@
 // The failure order of an episode before execution (episode_judge.h): each reason wins over the
 // ones after it, and the guard turns leaving the workspace from a failure into a measurement.
-#include "furrow/experiments/episode_judge.h"
+#include "furrow/episode/episode_judge.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The episodes.csv schema (episode_row.h): the file's columns, a lossless round trip, and errors
 // that name the column and the value.
-#include "furrow/experiments/episode_row.h"
+#include "furrow/episode/episode_row.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <limits>
 #include <string>
 
-#include "furrow/experiments/csv.h"
+#include "furrow/io/csv.h"
 #include "furrow/planner/error.h"
 
 namespace furrow::episode {

@@ -5,9 +5,9 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "furrow/experiments/demos.h"
-#include "furrow/experiments/episode.h"
-#include "furrow/experiments/task_yaml.h"
+#include "furrow/io/demos.h"
+#include "furrow/episode/episode_runner.h"
+#include "furrow/io/task_yaml.h"
 #include "furrow/sim/model.h"
 #include "test_util.h"
 

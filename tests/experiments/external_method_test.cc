@@ -1,7 +1,7 @@
 // External methods: the program's plan read back exactly, every way a program can misbehave
 // turned into a one-line error (never an exception), the temporary folder always removed, and
 // the example method examples/methods/nearest_demo.py replaying the nearest demonstration.
-#include "furrow/experiments/external_method.h"
+#include "furrow/io/external_method.h"
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -17,8 +17,8 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "furrow/experiments/csv.h"
-#include "furrow/experiments/process.h"
+#include "furrow/io/csv.h"
+#include "furrow/io/process.h"
 #include "furrow/planner/error.h"
 #include "furrow/sim/demonstrator.h"
 #include "test_util.h"

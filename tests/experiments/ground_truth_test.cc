@@ -9,10 +9,10 @@
 #include <sstream>
 #include <string>
 
-#include "furrow/experiments/csv.h"
-#include "furrow/experiments/demos.h"
-#include "furrow/experiments/episode.h"
-#include "furrow/experiments/task_yaml.h"
+#include "furrow/io/csv.h"
+#include "furrow/io/demos.h"
+#include "furrow/episode/episode_runner.h"
+#include "furrow/io/task_yaml.h"
 #include "furrow/sim/arm_ik.h"
 #include "furrow/sim/demonstrator.h"
 #include "furrow/sim/model.h"

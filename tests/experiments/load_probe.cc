@@ -1,6 +1,6 @@
 // load_probe: runs one of furrow's loaders on a file, for the inputs no furrow subcommand takes
 // directly (a URDF: the CLI always loads models/tiago/tiago.urdf). Same contract as the furrow
-// binary (experiments/main.cc): furrow::Error -> "furrow: error: <what>" on stderr, exit code 2.
+// binary (experiments/cli/main.cc): furrow::Error -> "furrow: error: <what>" on stderr, exit code 2.
 //
 //   load_probe urdf FILE ROOT_LINK TIP_LINK
 #include <cstdio>

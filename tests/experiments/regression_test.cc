@@ -5,7 +5,7 @@
 
 #include <fstream>
 
-#include "furrow/experiments/suite.h"
+#include "furrow/suite/suite.h"
 #include "test_util.h"
 
 namespace furrow {

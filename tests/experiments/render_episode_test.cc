@@ -1,4 +1,4 @@
-// Rendered episodes on disk (experiments/render_episode.h): a failed episode gets its frames and
+// Rendered episodes on disk (furrow/render/episode_renderer.h): a failed episode gets its frames and
 // contact sheet, an unexecuted one is drawn at home with its plan, `furrow render` gives the
 // suite's bytes, the render policies choose by suite order, index.md lists failures first, and
 // without GL rendering reports an error instead of throwing.
@@ -8,11 +8,11 @@
 #include <filesystem>
 #include <fstream>
 
-#include "furrow/experiments/csv.h"
-#include "furrow/experiments/demos.h"
-#include "furrow/experiments/render_episode.h"
-#include "furrow/experiments/suite.h"
-#include "furrow/experiments/task_yaml.h"
+#include "furrow/io/csv.h"
+#include "furrow/io/demos.h"
+#include "furrow/render/episode_renderer.h"
+#include "furrow/suite/suite.h"
+#include "furrow/io/task_yaml.h"
 #include "furrow/sim/model.h"
 #include "furrow/sim/render.h"
 #include "test_util.h"

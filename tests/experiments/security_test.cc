@@ -8,10 +8,10 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "furrow/experiments/files.h"
-#include "furrow/experiments/journal.h"
-#include "furrow/experiments/plot.h"
-#include "furrow/experiments/suite.h"
+#include "furrow/io/files.h"
+#include "furrow/suite/journal.h"
+#include "furrow/io/plot.h"
+#include "furrow/suite/suite.h"
 #include "furrow/planner/error.h"
 #include "test_util.h"
 

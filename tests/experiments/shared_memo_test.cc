@@ -1,4 +1,4 @@
-// The memo the workers share (experiments/src/shared_memo.h): each value computed once, what
+// The memo the workers share (experiments/episode/src/shared_memo.h): each value computed once, what
 // later lookups get, not waiting for a value in flight, the memory budget, and failures.
 #include "shared_memo.h"
 

@@ -8,8 +8,8 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "furrow/experiments/csv.h"
-#include "furrow/experiments/suite.h"
+#include "furrow/io/csv.h"
+#include "furrow/suite/suite.h"
 
 #include "test_util.h"
 

@@ -14,7 +14,7 @@
 #include <sstream>
 #include <string>
 
-#include "furrow/experiments/task_yaml.h"
+#include "furrow/io/task_yaml.h"
 
 namespace furrow::sim {
 namespace {

@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "furrow/experiments/demos.h"
-#include "furrow/experiments/episode.h"
-#include "furrow/experiments/task_yaml.h"
+#include "furrow/io/demos.h"
+#include "furrow/episode/episode_runner.h"
+#include "furrow/io/task_yaml.h"
 
 namespace furrow::sim {
 namespace {

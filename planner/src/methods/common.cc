@@ -5,15 +5,10 @@
 #include <limits>
 
 #include "furrow/planner/error.h"
+#include "furrow/planner/format.h"
 #include "furrow/planner/quaternion.h"
 
 namespace furrow::generalize::detail {
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.6g", v);
-  return buf;
-}
 
 void check_inputs(const Method& method, const std::vector<Example>& examples, const Query& query) {
   const int required = method.examples_required();
@@ -74,7 +69,7 @@ Generalization retarget(const std::vector<Example>& examples, int chosen, const 
       const double demo = p.g(d) - p.y0(d), now = query.g(d) - query.y0(d);
       if (demo * now < 0.0) {
         out.warnings.push_back("DoF '" + p.dof_names[d] + "': g - y0 changes sign (demo " +
-                               num(demo) + ", now " + num(now) +
+                               format_sig(demo, 6) + ", now " + format_sig(now, 6) +
                                "): the Ijspeert scaling mirrors the demonstrated shape");
       }
     }
@@ -133,7 +128,7 @@ Generalization combine(const std::vector<Example>& examples, const std::vector<s
   }
   p.y0 = query.y0;
   p.g = query.g;
-  if (!(p.tau > 0.0)) throw Error(tau_from + " tau " + num(p.tau) + " s is not positive");
+  if (!(p.tau > 0.0)) throw Error(tau_from + " tau " + format_sig(p.tau, 6) + " s is not positive");
   return out;
 }
 

@@ -16,9 +16,6 @@ inline constexpr double kEqualGoalTol = 1e-9;
 /// Interpolation weights this far outside [0, 1] count as extrapolation [-].
 inline constexpr double kRangeTol = 1e-9;
 
-/// A number for a message ("%.6g").
-std::string num(double v);
-
 /// Checks every method shares: example count, formulation, sizes.
 void check_inputs(const Method& method, const std::vector<Example>& examples, const Query& query);
 

@@ -25,6 +25,7 @@
 #include <limits>
 
 #include "furrow/planner/error.h"
+#include "furrow/planner/format.h"
 
 namespace furrow::generalize {
 namespace {
@@ -64,7 +65,7 @@ class ContextualDmp final : public WeightedDatabase {
     std::sort(nearest.begin(), nearest.end());
     const double l = nearest[nearest.size() / 2];
     if (!(l > kCoincidentTol)) {
-      throw Error(id() + ": the demonstrations' targets coincide (median nearest-neighbour distance " + num(l) + " m)");
+      throw Error(id() + ": the demonstrations' targets coincide (median nearest-neighbour distance " + format_sig(l, 6) + " m)");
     }
     return l;
   }

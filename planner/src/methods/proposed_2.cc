@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "furrow/planner/error.h"
+#include "furrow/planner/format.h"
 #include "furrow/planner/quaternion.h"
 
 namespace furrow::generalize {
@@ -40,11 +41,11 @@ class Proposed2 : public Method {
         outside = outside || lambda_d < -kRangeTol || lambda_d > 1.0 + kRangeTol;
       } else {
         out.warnings.push_back(
-            "DoF '" + p.dof_names[d] + "': both demonstrations end at " + num(a.g(d)) +
-            (std::abs(span) > 0.0 ? " (within " + num(std::abs(span)) + ")" : std::string()) +
+            "DoF '" + p.dof_names[d] + "': both demonstrations end at " + format_sig(a.g(d), 6) +
+            (std::abs(span) > 0.0 ? " (within " + format_sig(std::abs(span), 6) + ")" : std::string()) +
             (same_targets ? ", and their targets coincide: using the first demonstration's weights"
                           : ": interpolating its weights with the target's projection weight " +
-                                num(lambda)));
+                                format_sig(lambda, 6)));
       }
       p.weights.row(d) = a.weights.row(d) + lambda_d * (b.weights.row(d) - a.weights.row(d));
     }
@@ -60,8 +61,8 @@ class Proposed2 : public Method {
     p.y0 = query.y0;
     p.g = query.g;
     if (!(p.tau > 0.0)) {
-      throw Error(id() + ": interpolated tau " + num(p.tau) + " s is not positive (lambda " +
-                  num(lambda) + ")");
+      throw Error(id() + ": interpolated tau " + format_sig(p.tau, 6) + " s is not positive (lambda " +
+                  format_sig(lambda, 6) + ")");
     }
     out.extrapolated = outside;
     if (outside) out.warnings.push_back("target outside the demonstrated range: extrapolating");

@@ -7,6 +7,7 @@
 
 #include "goal.h"
 #include "measures.h"
+#include "furrow/planner/format.h"
 
 namespace furrow::sim::goals {
 namespace {
@@ -49,9 +50,9 @@ class DigAndPutBack : public Goal {
     const bool put_back =
         end.held != trowel_ && rack_dist <= put_back_ && tip.z() > cup_floor_z_ && tip.z() < cup_top_z_;
     std::ostringstream out;
-    out << "trowel tip lowest z " << fmt(min_tip_z_) << " m (soil " << fmt(soil_z_, 2) << "), below the soil "
-        << fmt_or_never(best_dist_) << " m from the target (tol " << fmt(tol, 2) << "); tip ends " << fmt(rack_dist)
-        << " m from the rack at z " << fmt(tip.z()) << (put_back ? " (in the rack)" : " (not in the rack)");
+    out << "trowel tip lowest z " << format_fixed(min_tip_z_, 3) << " m (soil " << format_fixed(soil_z_, 2) << "), below the soil "
+        << fmt_or_never(best_dist_) << " m from the target (tol " << format_fixed(tol, 2) << "); tip ends " << format_fixed(rack_dist, 3)
+        << " m from the rack at z " << format_fixed(tip.z(), 3) << (put_back ? " (in the rack)" : " (not in the rack)");
     return {dug && put_back, out.str()};
   }
 

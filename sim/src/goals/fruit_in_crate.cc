@@ -5,6 +5,7 @@
 
 #include "goal.h"
 #include "measures.h"
+#include "furrow/planner/format.h"
 
 namespace furrow::sim::goals {
 namespace {
@@ -25,9 +26,9 @@ class FruitInCrate : public Goal {
     const Eigen::Vector3d rel = p - crate_pos_;
     const bool inside = (rel.array() > inner_.min.array()).all() && (rel.array() < inner_.max.array()).all();
     std::ostringstream out;
-    out << objects_[o].name << (end.detached[o] ? " detached at t " + fmt(end.detach_time[o], 2)
+    out << objects_[o].name << (end.detached[o] ? " detached at t " + format_fixed(end.detach_time[o], 2)
                                                 : std::string(" never detached"))
-        << ", ends at (" << fmt(p.x()) << ", " << fmt(p.y()) << ", " << fmt(p.z()) << ") "
+        << ", ends at (" << format_fixed(p.x(), 3) << ", " << format_fixed(p.y(), 3) << ", " << format_fixed(p.z(), 3) << ") "
         << (inside ? "inside" : "outside") << " the crate";
     return {end.detached[o] && inside && end.held != fruit_, out.str()};
   }

@@ -15,18 +15,13 @@
 
 #include "../held_objects.h"
 #include "furrow/planner/error.h"
+#include "furrow/planner/format.h"
 #include "furrow/sim/task.h"
 
 namespace furrow::sim::goals {
 
-inline std::string fmt(double v, int digits = 3) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
-}
-
 /// "x" as a distance, or "never" while nothing has been measured (infinity).
-inline std::string fmt_or_never(double v) { return std::isfinite(v) ? fmt(v) : "never"; }
+inline std::string fmt_or_never(double v) { return std::isfinite(v) ? format_fixed(v, 3) : "never"; }
 
 inline double horizontal_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return (a - b).head<2>().norm();

@@ -8,6 +8,7 @@
 
 #include "goal.h"
 #include "measures.h"
+#include "furrow/planner/format.h"
 
 namespace furrow::sim::goals {
 namespace {
@@ -63,10 +64,10 @@ class PourAndPutBack : public Goal {
     const bool put_back = end.held != can_ && stand_dist <= put_back_ &&
                           std::abs(p.z() - stand_top_z_) < on_stand_ && can_tilt < upright_;
     std::ostringstream out;
-    out << "poured " << fmt(pour_time_, 2) << " s (tilt > " << fmt(pour_tilt_, 2) << " rad, max " << fmt(max_tilt_)
-        << "), the rose passed " << fmt_or_never(min_dist_) << " m from the seeds (tol " << fmt(tol, 2) << ")"
-        << (spilled_ > 0.0 ? ", and poured up to " + fmt(spilled_) + " m off the soil" : std::string())
-        << "; can ends " << fmt(stand_dist) << " m from the stand at z " << fmt(p.z())
+    out << "poured " << format_fixed(pour_time_, 2) << " s (tilt > " << format_fixed(pour_tilt_, 2) << " rad, max " << format_fixed(max_tilt_, 3)
+        << "), the rose passed " << fmt_or_never(min_dist_) << " m from the seeds (tol " << format_fixed(tol, 2) << ")"
+        << (spilled_ > 0.0 ? ", and poured up to " + format_fixed(spilled_, 3) + " m off the soil" : std::string())
+        << "; can ends " << format_fixed(stand_dist, 3) << " m from the stand at z " << format_fixed(p.z(), 3)
         << (put_back ? " (back)" : " (not back)");
     return {poured && put_back, out.str()};
   }

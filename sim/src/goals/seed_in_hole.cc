@@ -4,6 +4,7 @@
 
 #include "goal.h"
 #include "measures.h"
+#include "furrow/planner/format.h"
 
 namespace furrow::sim::goals {
 namespace {
@@ -25,7 +26,7 @@ class SeedInHole : public Goal {
     const Eigen::Vector3d p = detail::object_position(end.d, objects_[std::size_t(seed_)]);
     const double dist = horizontal_distance(p, target_);
     std::ostringstream out;
-    out << "seed " << fmt(dist) << " m from the hole (tol " << fmt(tol_, 2) << ") at z " << fmt(p.z());
+    out << "seed " << format_fixed(dist, 3) << " m from the hole (tol " << format_fixed(tol_, 2) << ") at z " << format_fixed(p.z(), 3);
     return {end.held != seed_ && dist <= tol_ && p.z() < max_z_ && p.z() > soil_z_ - below_soil_, out.str()};
   }
 

@@ -2,7 +2,7 @@
 /// \file task.h
 /// A task definition: the paper's subtasks as segments, the 5 x 5 target grid, the workspace
 /// box, tolerances, the goal and the simulated demonstrator's parameters. Plain data, read from
-/// models/tasks/<task>.yaml by furrow::io::load_task (experiments/task_yaml.h).
+/// models/tasks/<task>.yaml by furrow::io::load_task (experiments/io/include/furrow/io/task_yaml.h).
 ///
 /// All positions are of `gripper_grasping_frame` in `base_footprint` [m]. A pose is either the
 /// robot's home, a named fixed pose of the scene, or an offset from the episode's target.

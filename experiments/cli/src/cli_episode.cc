@@ -1,0 +1,146 @@
+// `furrow plan` and `furrow episode`: one method, one target, through the whole pipeline.
+#include <cstdio>
+#include <filesystem>
+
+#include "furrow/cli/cli.h"
+#include "furrow/io/csv.h"
+#include "furrow/io/demos.h"
+#include "furrow/episode/episode_runner.h"
+#include "furrow/io/files.h"
+#include "furrow/io/model_check.h"
+#include "furrow/io/task_yaml.h"
+#include "furrow/planner/error.h"
+#include "furrow/planner/generalize.h"
+#include "furrow/sim/model.h"
+
+namespace furrow::cli {
+namespace {
+
+struct EpisodeOptions {
+  std::string task, method = "proposed-2", demos, out, plan;
+  int target_id = -1;
+  std::vector<double> target;
+  int db_size = 0;
+  bool guard = false, json = false, plant = false, joints = false;
+};
+
+episode::MethodSpec method_spec(const EpisodeOptions& o) {
+  episode::MethodSpec spec;
+  spec.method = o.method;
+  spec.db_size = o.db_size;
+  if (spec.db_size == 0 && o.method != episode::kReplay) spec.db_size = generalize::method(o.method).default_db_size();
+  spec.workspace_guard = o.guard;
+  return spec;
+}
+
+/// The task's runner: demonstrations from --demos, or recorded now with the default seed; on the
+/// plant scene (session 3) if `plant`.
+std::unique_ptr<episode::EpisodeRunner> make_runner(const EpisodeOptions& o, sim::TaskSpec& task,
+                                                    sim::ModelPtr& model, bool plant = false) {
+  task = io::load_task_by_name(o.task);
+  if (plant && task.name != "harvesting") throw Error("--plant: the plant is harvesting's scene, not " + task.name + "'s");
+  if (plant) task = episode::plant_task(task);
+  const kinematics::Chain chain = io::load_tiago_chain();
+  std::vector<sim::Demonstration> demos =
+      o.demos.empty() ? io::record_task_demos(task, chain, io::kDefaultDemoSeed) : io::read_demos(o.demos, task);
+  model = io::load_scene(task.scene);
+  return std::make_unique<episode::EpisodeRunner>(task, chain, std::move(demos), model);
+}
+
+void add_common(CLI::App* cmd, EpisodeOptions& o) {
+  cmd->add_option("--task", o.task, "digging | seeding | irrigation | harvesting, or a task YAML")->required();
+  std::string ids = "replay";
+  for (const std::string& id : generalize::method_ids()) ids += " | " + id;
+  cmd->add_option("--method", o.method, ids)->capture_default_str();
+  cmd->add_option("--demos", o.demos, "Demonstrations written by `furrow demos` (default: record them now)");
+  cmd->add_option("--db-size", o.db_size, "Demos in the database of a method that takes one (default: the method's)");
+  cmd->add_flag("--workspace-guard", o.guard, "Clamp the plan into the task's workspace box");
+}
+
+}  // namespace
+
+void add_episode_commands(CLI::App& app) {
+  auto po = std::make_shared<EpisodeOptions>();
+  CLI::App* plan = app.add_subcommand("plan", "Plan a task for a target with one method, to CSV");
+  add_common(plan, *po);
+  plan->add_option("--target-id", po->target_id, "Grid target id");
+  plan->add_option("--target", po->target, "Target X Y Z [m] (instead of --target-id)")->expected(3);
+  plan->add_option("--out", po->out, "Plan CSV (t,x,y,z,qw,qx,qy,qz, then the segment index)")->required();
+  plan->add_flag("--joints", po->joints, "Write the plan on the robot instead: t,<joint names>,segment");
+  plan->callback([po] {
+    sim::TaskSpec task;
+    sim::ModelPtr model;
+    auto runner = make_runner(*po, task, model);
+    if ((po->target_id >= 0) == !po->target.empty()) throw Error("plan: give either --target-id or --target X Y Z");
+    Eigen::Vector3d target;
+    if (po->target_id >= 0) {
+      if (po->target_id >= task.n_targets()) {
+        throw Error("--target-id " + std::to_string(po->target_id) + " outside 0.." + std::to_string(task.n_targets() - 1));
+      }
+      target = task.target(po->target_id);
+    } else {
+      target = Eigen::Vector3d(po->target[0], po->target[1], po->target[2]);
+      if (!target.allFinite()) throw Error("--target: expected three finite numbers");
+    }
+    const episode::TaskPlan p = runner->plan(method_spec(*po), target);
+    if (!p.degenerate.empty()) throw Error("plan: " + p.degenerate);
+    if (po->joints && !p.ik_reason.empty()) throw Error("plan --joints: the arm cannot follow the plan: " + p.ik_detail);
+    Trajectory out = p.tool;
+    if (po->joints) {
+      out.names = runner->plan_request(target).joint_names;
+      out.values = p.joints;
+    }
+    out.names.push_back("segment");
+    out.values.conservativeResize(Eigen::NoChange, out.values.cols() + 1);
+    for (int k = 0, s = 0; k < out.n_samples(); ++k) {
+      while (k > p.segment_end[s]) ++s;
+      out.values(k, out.values.cols() - 1) = s;
+    }
+    if (!po->demos.empty()) {  // never over one of the demonstrations it planned from
+      for (const auto& e : std::filesystem::directory_iterator(po->demos)) io::refuse_overwriting_input(po->out, {e.path().string()}, "--out");
+    }
+    io::write_trajectory_csv(po->out, out);
+    for (const std::string& w : p.warnings) warn(w);
+    std::printf("%s plan of %s at (%.3f, %.3f, %.3f): %d samples, %s; wrote %s\n",
+                method_spec(*po).label().c_str(), task.name.c_str(), target.x(), target.y(), target.z(),
+                out.n_samples(), p.paper_success ? "inside the workspace box" : "LEAVES the workspace box",
+                po->out.c_str());
+  });
+
+  auto eo = std::make_shared<EpisodeOptions>();
+  CLI::App* ep = app.add_subcommand("episode", "Run one episode (plan, IK, MuJoCo) and judge it");
+  add_common(ep, *eo);
+  ep->add_option("--target-id", eo->target_id, "Grid target id")->required();
+  ep->add_flag("--json", eo->json, "Print the result as JSON");
+  ep->add_flag("--plant", eo->plant, "Session 3: harvesting on the plant scene; --target-id is the fruit (0-4)");
+  ep->add_option("--plan", eo->plan, "Execute and judge this plan file (furrow plan's CSV) instead of planning");
+  ep->callback([eo] {
+    sim::TaskSpec task;
+    sim::ModelPtr model;
+    episode::EpisodeResult r;
+    if (eo->plant) {
+      // session 3: the lab's demonstrations, executed on the plant scene at a fruit
+      if (eo->target_id < 0 || eo->target_id >= episode::kPlantFruits) {
+        throw Error("--plant: expected a fruit number 0.." + std::to_string(episode::kPlantFruits - 1) +
+                    " as --target-id, got " + std::to_string(eo->target_id));
+      }
+      auto runner = make_runner(*eo, task, model, true);
+      const std::vector<Eigen::Vector3d> fruits = episode::plant_fruits(model, task.scene);
+      r = runner->run_at(method_spec(*eo), fruits[size_t(eo->target_id)], eo->target_id,
+                         episode::plant_truth(task, io::load_tiago_chain(), fruits, io::kDefaultDemoSeed)
+                             [size_t(eo->target_id)]);
+    } else if (!eo->plan.empty()) {
+      auto runner = make_runner(*eo, task, model);
+      if (eo->target_id >= task.n_targets()) {
+        throw Error("--target-id " + std::to_string(eo->target_id) + " outside 0.." + std::to_string(task.n_targets() - 1));
+      }
+      const sim::Demonstration truth = sim::Demonstrator(task, io::load_tiago_chain()).record_at(task.target(eo->target_id), eo->target_id, io::kDefaultDemoSeed);
+      r = episode::run_plan_file(*runner, eo->plan, task.target(eo->target_id), eo->target_id, truth);
+    } else {
+      r = make_runner(*eo, task, model)->run(method_spec(*eo), eo->target_id);
+    }
+    std::printf("%s\n", (eo->json ? episode::format_result_json(r) : episode::format_result_table(r)).c_str());
+  });
+}
+
+}  // namespace furrow::cli

@@ -1,0 +1,932 @@
+#include "furrow/suite/suite.h"
+
+#include <fcntl.h>
+#include <mujoco/mujoco.h>
+#include <sys/file.h>
+#include <sys/resource.h>
+#include <sys/utsname.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "furrow/io/csv.h"
+#include "furrow/io/demos.h"
+#include "furrow/episode/episode_row.h"
+#include "furrow/io/files.h"
+#include "furrow/suite/journal.h"
+#include "furrow/io/model_check.h"
+#include "furrow/io/process.h"
+#include "furrow/render/episode_renderer.h"
+#include "furrow/io/task_yaml.h"
+#include "furrow/io/yaml_reader.h"
+#include "furrow/planner/error.h"
+#include "furrow/sim/judge.h"
+#include "furrow/sim/model.h"
+#include "furrow/io/progress.h"
+#include "suite_results.h"
+
+namespace furrow::suite {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// The episode's line of episodes.csv.
+std::string row(const Episode& e, const episode::EpisodeResult& r) {
+  return episode::format_row(episode::make_row(e.session, e.spec, e.seed, r));
+}
+
+/// The checkout's git revision, or "unknown" (git started with an argv, never a shell).
+std::string git_revision() {
+  const io::ProcessResult r = io::run_process({"git", "-C", FURROW_MODEL_DIR, "rev-parse", "HEAD"});
+  const std::string line = r.exit_code == 0 ? r.out.substr(0, r.out.find('\n')) : "";
+  return line.empty() ? "unknown" : line;
+}
+
+/// manifest.json: what produced these results (suite, fingerprint, seeds, revision, versions,
+/// machine, time). Written when a run starts (it marks the folder as furrow's) and when it ends.
+void write_manifest(const SuiteSpec& suite, const Fingerprint& fp, const RunOptions& o, const RunStats& stats,
+                    const std::string& gl) {
+  nlohmann::json m;
+  m["suite"] = suite.name;
+  m["suite_file"] = suite.source;
+  m["fingerprint"] = fp.hash;
+  m["fingerprint_parts"] = fp.parts;
+  m["complete"] = stats.complete;
+  m["demo_seeds"] = suite.demo_seeds;
+  m["git_revision"] = git_revision();
+  m["versions"] = {{"mujoco", mj_version()},
+                   {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
+                                 std::to_string(EIGEN_MINOR_VERSION)},
+                   {"compiler", __VERSION__}};
+  struct utsname u {};
+  m["machine"] = ::uname(&u) == 0 ? std::string(u.sysname) + " " + u.release + " " + u.machine : "unknown";
+  m["cores"] = std::thread::hardware_concurrency();
+  m["jobs"] = o.jobs;
+  m["shard"] = std::to_string(o.shard) + "/" + std::to_string(o.shards);
+  m["gl_renderer"] = gl;
+  m["render_policy"] = o.render;
+  m["episodes_run"] = stats.ran;
+  m["wall_time_s"] = stats.wall_s;  // the episodes and the results, without rendering
+  m["render_time_s"] = stats.render_s;
+  m["episodes_per_second"] = stats.wall_s > 0.0 ? stats.ran / stats.wall_s : 0.0;
+  struct rusage usage {};
+  ::getrusage(RUSAGE_SELF, &usage);
+  m["peak_memory_mb"] = static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+  io::write_file_atomically(io::path_under(o.out, "manifest.json"), m.dump(2) + "\n");
+}
+
+/// What marks a folder as furrow's results (io::check_output_folder).
+const std::vector<std::pair<std::string, std::string>> kResultsMarkers = {{"manifest.json", "\"fingerprint\":"},
+                                                                         {"journal.csv", "#furrow-journal "}};
+
+/// Refuses a suite too big to list in memory or, split in `shards` (0: not run), to run at once.
+void check_size(const SuiteSpec& suite, int shards) {
+  const long n = count_episodes(suite);
+  if (n > kMaxSuiteEpisodes) {
+    throw Error(suite.source + ": the suite has " + std::to_string(n) + " episodes, more than the " +
+                std::to_string(kMaxSuiteEpisodes) + " furrow lists at once: fewer targets, seeds or methods, or a smaller grid");
+  }
+  const long per_run = shards > 0 ? (n + shards - 1) / shards : 0;
+  if (per_run > kMaxRunEpisodes) {
+    const long k = (n + kMaxRunEpisodes - 1) / kMaxRunEpisodes;
+    throw Error(suite.source + ": this run would hold " + std::to_string(per_run) + " of the suite's " +
+                std::to_string(n) + " episodes, more than " + std::to_string(kMaxRunEpisodes) +
+                " in one run: split it with --shard 1/" + std::to_string(k) + " .. --shard " + std::to_string(k) + "/" +
+                std::to_string(k) + ", then furrow merge");
+  }
+}
+
+/// Checks each journal row (journal::RowCheck): an index of episodes [first, last) whose row is that
+/// episode's (session, task, method, database, guard, seed, target).
+journal::RowCheck row_check(const std::vector<Episode>& episodes, long first, long last) {
+  return [&episodes, first, last](long i, const std::string& text, const std::string& where) {
+    if (i < first || i >= last) {
+      throw Error(where + ": episode index " + std::to_string(i) + " is outside " +
+                  (last - first == long(episodes.size()) ? "the suite's " : "this shard's ") + std::to_string(first) +
+                  ".." + std::to_string(last - 1));
+    }
+    const episode::EpisodeRow r = episode::parse_row(text, where);
+    const Episode& e = episodes[size_t(i)];
+    if (r.session != e.session || r.task != e.task || r.method != e.spec.column() || r.db_size != e.spec.db_size ||
+        r.workspace_guard != e.spec.workspace_guard || r.demo_seed != e.seed || r.target_id != e.target) {
+      throw Error(where + ": the row is not the suite's episode " + std::to_string(i) + " (session " +
+                  std::to_string(e.session) + ", " + e.task + ", " + e.spec.label() + ", seed " +
+                  std::to_string(e.seed) + ", target " + std::to_string(e.target) + ")");
+    }
+  };
+}
+
+/// Refuses (before anything is written) an output of a run in `out` that is a symbolic link: the
+/// files furrow writes there, plots/ and its PNGs.
+void refuse_linked_outputs(const std::string& out) {
+  for (const char* f : {"journal.csv", "timings.csv", "manifest.json", "suite.yaml", "episodes.csv", "summary.json",
+                        "report.md", "plots", "renders", ".lock"}) {
+    io::refuse_symlink(out + "/" + f);
+  }
+  std::error_code ec;
+  if (!std::filesystem::is_directory(out + "/plots", ec)) return;
+  for (const auto& e : std::filesystem::directory_iterator(out + "/plots", ec)) io::refuse_symlink(e.path().string());
+}
+
+/// Refuses a journal whose suite (its keys and seeds, not its files) is not `fp`'s.
+void check_same_suite(const journal::Header& h, const Fingerprint& fp, const std::string& path) {
+  nlohmann::json a, b;
+  for (const auto& [key, value] : h.parts.items()) {
+    if (key.rfind("suite.", 0) == 0) a[key] = value;
+  }
+  for (const auto& [key, value] : fp.parts.items()) {
+    if (key.rfind("suite.", 0) == 0) b[key] = value;
+  }
+  if (a != b) {
+    throw Error(path + ": the journal ran another suite than its folder's suite.yaml: " +
+                fingerprint_difference(a, b, "in the journal", "in suite.yaml"));
+  }
+}
+
+/// Refuses a journal of another run: another fingerprint, or another shard.
+void check_identity(const journal::Header& h, const Fingerprint& fp, const std::string& shard,
+                    const std::string& path) {
+  if (h.fingerprint != fp.hash) {
+    throw Error(path + ": the journal is another run's: " +
+                fingerprint_difference(h.parts, fp.parts, "in the journal", "now") +
+                "; resume it with what it ran, or start a new --out");
+  }
+  if (h.shard != shard) {
+    throw Error(path + ": the journal is shard " + h.shard + "'s, this run is shard " + shard +
+                "'s; use that shard's --shard, or another --out");
+  }
+}
+
+}  // namespace
+
+episode::MethodSpec method_of(const episode::EpisodeRow& row, const SuiteSpec& suite) {
+  for (episode::MethodSpec m : suite.methods) {
+    if (m.column() == row.method) {
+      m.db_size = row.db_size;
+      m.workspace_guard = row.workspace_guard;
+      return m;
+    }
+  }
+  return episode::MethodSpec(row.method, row.db_size, row.workspace_guard);
+}
+
+SuiteSpec load_suite(const std::string& name_or_path) {
+  std::string path = name_or_path;
+  if (!io::path_exists(path)) {
+    // a name of models/suites/, or else a file that is not there
+    if (!io::is_valid_name(name_or_path)) throw Error("suite '" + io::printable(name_or_path) + "': no such file");
+    path = std::string(FURROW_MODEL_DIR) + "/suites/" + name_or_path + ".yaml";
+    if (!io::path_exists(path)) {
+      throw Error("suite '" + name_or_path + "': no such file and no models/suites/" + name_or_path + ".yaml");
+    }
+  }
+  const io::YamlReader r(path);
+  const YAML::Node& root = r.root();
+  r.check_keys(root, "", {"suite", "sessions", "tasks", "targets", "demo_seeds", "workspace_guard",
+                          "methods", "dbt_minutes_per_demo", "render", "grid"});
+  SuiteSpec s;
+  s.source = path;
+  if (root["grid"]) {
+    const YAML::Node g = root["grid"];
+    r.check_keys(g, "grid", {"rows", "columns", "extent"});
+    for (auto [key, field] : {std::pair{"rows", &s.grid.rows}, {"columns", &s.grid.columns}}) {
+      if (!g[key]) continue;
+      *field = r.integer(g[key], std::string("grid.") + key);
+      if (*field < 3 || *field > 101 || *field % 2 == 0) {
+        r.fail(g[key], std::string("grid.") + key, "expected an odd number 3..101 (the grid has a middle), got " + g[key].Scalar());
+      }
+    }
+    if (g["extent"]) {
+      s.grid.extent = r.number(g["extent"], "grid.extent");
+      if (!(s.grid.extent > 0.0 && s.grid.extent <= 4.0)) {
+        r.fail(g["extent"], "grid.extent", "expected a factor in (0, 4] of the task grid's span, got " + g["extent"].Scalar());
+      }
+    }
+  }
+  const int n_targets = s.n_targets();
+  s.name = r.name(r.child(root, "", "suite"), "suite");  // results/<suite>, a baseline's file name, plot titles
+  for (const auto& kv : root) {
+    if (kv.first.Scalar() != "render") s.document[kv.first.Scalar()] = io::normalised(kv.second);
+  }
+  const auto list = [&](const char* key) {
+    const YAML::Node n = r.child(root, "", key);
+    if (!n.IsSequence() || n.size() == 0) r.fail(n, key, "expected a non-empty list");
+    return n;
+  };
+  // a value twice would count its episodes twice
+  const auto unique = [&](const auto& values, const YAML::Node& n, const std::string& key) {
+    if (std::find(values.begin(), values.end(), values.back()) != values.end() - 1) {
+      r.fail(n, key, "'" + io::printable(n.IsScalar() ? n.Scalar() : key) + "' is listed twice");
+    }
+  };
+  for (const YAML::Node& n : list("sessions")) {
+    const int v = r.integer(n, "sessions");
+    if (v < 1 || v > 3) r.fail(n, "sessions", "expected 1, 2 or 3, got " + n.Scalar());
+    s.sessions.push_back(v);
+    unique(s.sessions, n, "sessions");
+  }
+  const std::vector<std::string> known = io::task_names();
+  for (const YAML::Node& n : list("tasks")) {
+    const std::string t = r.name(n, "tasks");
+    if (std::find(known.begin(), known.end(), t) == known.end()) r.fail(n, "tasks", "unknown task '" + t + "'");
+    s.tasks.push_back(t);
+    unique(s.tasks, n, "tasks");
+  }
+  if (root["targets"]) {
+    for (const YAML::Node& n : list("targets")) {
+      const int v = r.integer(n, "targets");
+      if (v < 0 || v >= n_targets) {
+        r.fail(n, "targets", "expected a target id in 0.." + std::to_string(n_targets - 1) + ", got " + n.Scalar());
+      }
+      s.targets.push_back(v);
+      unique(s.targets, n, "targets");
+    }
+  }
+  for (const YAML::Node& n : list("demo_seeds")) {
+    s.demo_seeds.push_back(r.seed(n, "demo_seeds"));
+    unique(s.demo_seeds, n, "demo_seeds");
+  }
+  for (const YAML::Node& n : list("workspace_guard")) {
+    s.guards.push_back(r.boolean(n, "workspace_guard"));
+    unique(s.guards, n, "workspace_guard");
+  }
+  const YAML::Node methods = list("methods");
+  for (size_t i = 0; i < methods.size(); ++i) {
+    const std::string key = "methods[" + std::to_string(i) + "]";
+    const YAML::Node& entry = methods[i];
+    r.check_keys(entry, key, {"method", "db_size", "name", "command", "demos", "timeout_s"});  // a map first
+    episode::MethodSpec m;
+    m.method = r.name(r.child(entry, key, "method"), key + ".method");
+    if (m.method == episode::kExternal) {
+      r.check_keys(entry, key, {"method", "name", "command", "demos", "timeout_s"});
+      m.name = r.name(r.child(entry, key, "name"), key + ".name");
+      const YAML::Node command = r.child(entry, key, "command");
+      if (!command.IsSequence() || command.size() == 0) r.fail(command, key + ".command", "expected a list: the program, then its arguments");
+      for (size_t a = 0; a < command.size(); ++a) m.command.push_back(r.string(command[a], key + ".command[" + std::to_string(a) + "]"));
+      const YAML::Node demos = r.child(entry, key, "demos");
+      if (!demos.IsSequence() || demos.size() == 0) r.fail(demos, key + ".demos", "expected a non-empty list of target ids");
+      for (size_t d = 0; d < demos.size(); ++d) {
+        const std::string at = key + ".demos[" + std::to_string(d) + "]";
+        m.demos.push_back(r.integer(demos[d], at));
+        if (m.demos.back() < 0 || m.demos.back() >= n_targets) {
+          r.fail(demos[d], at, "expected a target id in 0.." + std::to_string(n_targets - 1) + ", got " + demos[d].Scalar());
+        }
+        unique(m.demos, demos[d], at);
+      }
+      if (entry["timeout_s"]) {
+        m.timeout_s = r.number(entry["timeout_s"], key + ".timeout_s");
+        if (!(m.timeout_s > 0.0 && m.timeout_s <= 3600.0)) {
+          r.fail(entry["timeout_s"], key + ".timeout_s", "expected seconds in (0, 3600], got " + entry["timeout_s"].Scalar());
+        }
+      }
+    } else {
+      r.check_keys(entry, key, {"method", "db_size"});
+    }
+    if (entry["db_size"]) {
+      m.db_size = r.integer(entry["db_size"], key + ".db_size");
+      if (m.db_size < 1 || m.db_size > n_targets) {
+        r.fail(entry["db_size"], key + ".db_size",
+               "expected 1.." + std::to_string(n_targets) + " demonstrations, got " + entry["db_size"].Scalar());
+      }
+    }
+    if (m.method == "conventional-db" && m.db_size == 0 &&
+        std::find(s.sessions.begin(), s.sessions.end(), 1) == s.sessions.end()) {
+      r.fail(methods[i], key, "conventional-db without db_size takes M_i from session 1, which the suite does not run");
+    }
+    try {
+      sim::TaskSpec on_grid;  // the suite's grid
+      on_grid.rows = s.grid.rows;
+      on_grid.columns = s.grid.columns;
+      if (!(m.method == "conventional-db" && m.db_size == 0)) episode::validate(m, on_grid);
+    } catch (const Error& e) {
+      r.fail(methods[i], key, e.what());
+    }
+    for (const episode::MethodSpec& other : s.methods) {
+      if (other.label() == m.label()) r.fail(methods[i], key, "'" + m.label() + "' is listed twice");
+    }
+    s.methods.push_back(m);
+  }
+  if (root["dbt_minutes_per_demo"]) {
+    s.dbt_minutes_per_demo = r.number(root["dbt_minutes_per_demo"], "dbt_minutes_per_demo");
+    if (s.dbt_minutes_per_demo < 0.0) {
+      r.fail(root["dbt_minutes_per_demo"], "dbt_minutes_per_demo", "expected minutes >= 0, got " + root["dbt_minutes_per_demo"].Scalar());
+    }
+  }
+  if (root["render"]) {
+    s.render = r.string(root["render"], "render");
+    if (s.render != "none" && s.render != "failures" && s.render != "sample" && s.render != "all") {
+      r.fail(root["render"], "render", "expected none, failures, sample or all, got '" + s.render + "'");
+    }
+  }
+  return s;
+}
+
+sim::TaskSpec on_grid(sim::TaskSpec task, const SuiteSpec& suite) {
+  const GridSpec& g = suite.grid;
+  if (g.rows == task.rows && g.columns == task.columns && g.extent == 1.0) return task;
+  const auto corner = [&](int id, int rows, int columns) {  // the corner of `id`, on another grid
+    const int r = id / task.columns == 0 ? 0 : rows - 1, c = id % task.columns == 0 ? 0 : columns - 1;
+    return r * columns + c;
+  };
+  for (int b : task.boundary_targets) {
+    if ((b / task.columns) % (task.rows - 1) != 0 || (b % task.columns) % (task.columns - 1) != 0) {
+      throw Error(task.source + ": boundary target " + std::to_string(b) + " is not a corner; a suite grid keeps corners");
+    }
+  }
+  const Eigen::Vector3d middle = task.grid_origin + 0.5 * (task.rows - 1) * task.row_step + 0.5 * (task.columns - 1) * task.column_step;
+  const Eigen::Vector3d row_step = task.row_step * g.extent * (task.rows - 1) / (g.rows - 1);
+  const Eigen::Vector3d column_step = task.column_step * g.extent * (task.columns - 1) / (g.columns - 1);
+  for (int& b : task.boundary_targets) b = corner(b, g.rows, g.columns);
+  task.grid_origin = middle - 0.5 * (g.rows - 1) * row_step - 0.5 * (g.columns - 1) * column_step;
+  task.row_step = row_step;
+  task.column_step = column_step;
+  task.rows = g.rows;
+  task.columns = g.columns;
+  task.middle_target = (g.rows / 2) * g.columns + g.columns / 2;
+  for (int id = 0; id < task.n_targets(); ++id) {
+    const Eigen::Vector3d p = task.target(id);
+    if (task.workspace.violation(p) > 0.0) {
+      throw Error(suite.source + ": key 'grid': target " + std::to_string(id) + " of " + task.name + " at (" +
+                  io::format_double(p.x()) + ", " + io::format_double(p.y()) + ", " + io::format_double(p.z()) +
+                  ") lies outside the task's workspace box (" + task.source + ")");
+    }
+  }
+  return task;
+}
+
+sim::TaskSpec suite_task(const std::string& name, const SuiteSpec& suite) {
+  return on_grid(io::load_task_by_name(name), suite);
+}
+
+std::vector<Episode> enumerate(const SuiteSpec& suite) {
+  std::vector<int> targets = suite.targets;
+  if (targets.empty()) {
+    for (int t = 0; t < suite.n_targets(); ++t) targets.push_back(t);
+  }
+  std::vector<Episode> out;
+  for (int session : suite.sessions) {
+    for (const std::string& task : session == 3 ? std::vector<std::string>{"harvesting"} : suite.tasks) {
+      for (std::uint64_t seed : suite.demo_seeds) {
+        for (bool guard : suite.guards) {
+          if (session == 3 && task != "harvesting") continue;  // the plant: harvesting only
+          std::vector<episode::MethodSpec> specs;
+          if (session == 1) {
+            for (int k = 1; k <= suite.n_targets(); ++k) specs.emplace_back("conventional-db", k, guard);
+          } else {
+            for (episode::MethodSpec m : suite.methods) {
+              // session 2 derives conventional-db at M_i from session 1; session 3 skips it
+              if (m.method == "conventional-db" && m.db_size == 0) continue;
+              m.workspace_guard = guard;
+              specs.push_back(m);
+            }
+          }
+          for (const episode::MethodSpec& spec : specs) {
+            if (session == 3) {
+              for (int fruit = 0; fruit < episode::kPlantFruits; ++fruit) out.push_back({session, task, spec, seed, fruit});
+            } else {
+              for (int t : targets) out.push_back({session, task, spec, seed, t});
+            }
+          }
+        }
+      }
+    }
+  }
+  return out;
+}
+
+
+namespace {
+
+/// The signal (SIGINT: Ctrl-C, or SIGTERM: kill, Slurm's scancel) that stopped the run, or 0: the
+/// workers finish the episode in hand, then stop.
+std::atomic<int> g_interrupted{0};
+
+extern "C" void on_signal(int signal) {
+  g_interrupted = signal;
+  std::signal(signal, SIG_DFL);  // a second one kills at once (the journal is still whole)
+}
+
+/// on_signal for SIGINT and SIGTERM while it lives; then the handlers before it.
+class SignalHandlers {
+ public:
+  SignalHandlers() : int_(std::signal(SIGINT, on_signal)), term_(std::signal(SIGTERM, on_signal)) {}
+  ~SignalHandlers() {
+    std::signal(SIGINT, int_);
+    std::signal(SIGTERM, term_);
+  }
+
+ private:
+  void (*int_)(int);
+  void (*term_)(int);
+};
+
+/// DIR/.lock, held (flock) while a run or a merge writes into DIR: a second one refuses.
+class OutputLock {
+ public:
+  explicit OutputLock(const std::string& dir) : path_(dir + "/.lock") {
+    fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
+    if (fd_ < 0) throw Error(path_ + ": cannot create the lock file (" + std::strerror(errno) + ")");
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      char pid[32] = {0};
+      const ssize_t n = ::pread(fd_, pid, sizeof(pid) - 1, 0);
+      ::close(fd_);
+      throw Error(dir + ": locked by another furrow run (pid " + (n > 0 ? std::string(pid, size_t(n)) : "unknown") +
+                  ", lock file " + path_ + "); wait for it, or use another --out");
+    }
+    const std::string pid = std::to_string(::getpid());
+    if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, pid.data(), pid.size(), 0) < 0) {
+      // the lock holds without the pid; only the message of a refused run is poorer
+    }
+  }
+  ~OutputLock() {
+    ::flock(fd_, LOCK_UN);
+    ::close(fd_);
+  }
+  OutputLock(const OutputLock&) = delete;
+  OutputLock& operator=(const OutputLock&) = delete;
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+};
+
+/// Writes a journal's results (episodes.csv, summary.json, report.md, plots/) into `out`;
+/// report.md links to renders_dir's index.md unless it is "".
+detail::Results write_results(const SuiteSpec& suite, const std::map<long, std::string>& journal,
+                              const std::string& out, const std::string& renders_dir) {
+  detail::Results results = detail::summarize(suite, journal);
+  results.summary["eq7"] = detail::amplification(suite);
+  std::string csv = episode::csv_header() + "\n";
+  for (const detail::Row& r : results.rows) csv += episode::format_row(r) + "\n";
+  io::write_file_atomically(out + "/episodes.csv", csv);
+  io::write_file_atomically(out + "/summary.json", results.summary.dump(2) + "\n");
+  const std::vector<std::string> plots = detail::write_plots(suite, results, out);
+  const std::string renders =
+      renders_dir.empty() ? "" : std::filesystem::relative(renders_dir + "/index.md", out).string();
+  io::write_file_atomically(out + "/report.md", detail::report_markdown(suite, results.summary, plots, renders));
+  return results;
+}
+
+/// The suite as it runs, kept beside its results as suite.yaml (merge and report read it back):
+/// the file's text, or, when --seed replaced its demo_seeds, the file with those seeds.
+std::string suite_text(const SuiteSpec& suite) {
+  const std::string text = io::read_text(suite.source);
+  if (load_suite(suite.source).demo_seeds == suite.demo_seeds) return text;
+  YAML::Node root = YAML::Load(text);
+  root["demo_seeds"] = suite.demo_seeds;
+  root["demo_seeds"].SetStyle(YAML::EmitterStyle::Flow);
+  YAML::Emitter out;
+  out << root;
+  return "# " + suite.source + " with demo_seeds from --seed\n" + std::string(out.c_str()) + "\n";
+}
+
+/// What the episodes of a suite share across the workers: per task (and plant) the task, its
+/// scene, and per demonstrator seed the demonstrations and a cache of outcomes (the rollouts'
+/// cache is one for all). Session 3 runs harvesting's demonstrations (recorded in the lab) on
+/// the plant scene. prepare() every episode, then record() the demonstrations, before the
+/// workers start.
+class Settings {
+ public:
+  Settings(const SuiteSpec& suite, const kinematics::Chain& chain) : suite_(suite), chain_(chain) {}
+
+  void prepare(const Episode& e) {
+    Setting& s = settings_[{e.task, e.session == 3}];
+    if (!s.model) {
+      s.task = suite_task(e.task, suite_);
+      if (e.session == 3) s.task = episode::plant_task(s.task);
+      s.model = io::load_scene(s.task.scene);  // finite numbers, files inside their folders
+      if (e.session == 3) s.fruits = episode::plant_fruits(s.model, s.task.scene);
+    }
+    if (!s.caches.count(e.seed)) {
+      s.caches[e.seed] = episode::make_episode_cache(first_cache_);
+      if (!first_cache_) first_cache_ = s.caches[e.seed];
+    }
+    // the recordings this episode stands on: its target's (NPE's reference, the replay) and, in
+    // the lab, those its method plans from
+    std::set<int>& used = s.used[e.seed];
+    used.insert(e.target);
+    if (e.session != 3 && e.spec.method != episode::kReplay && !(e.spec.method == "conventional-db" && e.spec.db_size == 0)) {
+      for (int id : episode::database_targets(s.task, e.spec)) used.insert(id);
+    }
+  }
+
+  /// Records the demonstrations of every setting and seed prepared, on `jobs` threads (showing
+  /// progress when they are many; `tty`: stderr is a terminal), and checks that each the episodes
+  /// use is clean: its replay (the target's own joints, executed as they are, judged as any
+  /// episode) succeeds; one that does not is an error naming the task, target, segment and
+  /// contact. The replays' outcomes stay in the setting's cache, so the suite's replay episodes
+  /// cost nothing more. (Session 3 checks its recordings at the fruits, on the plant; the lab's
+  /// recordings it plans from are those harvesting checks in the lab.)
+  void record(int jobs, bool tty) {
+    std::vector<std::pair<Setting*, std::uint64_t>> work;
+    size_t total = 0;
+    for (auto& [key, s] : settings_) {
+      for (const auto& [seed, cache] : s.caches) {
+        work.emplace_back(&s, seed);
+        total += size_t(s.task.n_targets());
+      }
+    }
+    std::vector<std::vector<sim::Demonstration>> demos(work.size()), truth(work.size());
+    std::atomic<size_t> next{0};
+    std::string failure;
+    std::mutex mutex;
+    ui::Progress progress("run " + suite_.name + ": recording", total, tty, "demonstrations");
+    const auto recorded = [&] {
+      std::lock_guard<std::mutex> guard(mutex);
+      progress.episode_done();
+    };
+    const std::function<void()> on_demo = total >= ui::kShowDemoProgress ? std::function<void()>(recorded) : nullptr;
+    const auto worker = [&]() {
+      for (size_t j = next++; j < work.size(); j = next++) {
+        try {
+          const auto& [s, seed] = work[j];
+          demos[j] = io::record_task_demos(s->task, chain_, seed, on_demo);
+          if (!s->fruits.empty()) truth[j] = episode::plant_truth(s->task, chain_, s->fruits, seed);
+          episode::EpisodeRunner runner(s->task, chain_, demos[j], s->model);
+          runner.share_cache(s->caches.at(seed));
+          const std::vector<sim::Demonstration>& own = s->fruits.empty() ? demos[j] : truth[j];
+          for (int id : s->used.at(seed)) {
+            const sim::Demonstration& d = own[size_t(id)];
+            const Eigen::Vector3d at = s->fruits.empty() ? s->task.target(d.target_id) : s->fruits[size_t(d.target_id)];
+            const episode::EpisodeResult r = runner.run_at(episode::MethodSpec(episode::kReplay), at, d.target_id, d);
+            if (!r.success) throw Error(sim::not_clean(s->task, d, seed, {r.reason, r.detail}, r.execution));
+          }
+        } catch (const std::exception& e) {
+          std::lock_guard<std::mutex> guard(mutex);
+          if (failure.empty()) failure = e.what();
+        }
+      }
+    };
+    std::vector<std::thread> threads;
+    for (int t = 0; t < std::min<int>(jobs, static_cast<int>(work.size())); ++t) threads.emplace_back(worker);
+    for (std::thread& t : threads) t.join();
+    if (!failure.empty()) throw Error(failure);
+    for (size_t j = 0; j < work.size(); ++j) {
+      work[j].first->demos[work[j].second] = std::make_shared<const std::vector<sim::Demonstration>>(std::move(demos[j]));
+      work[j].first->truth[work[j].second] = std::move(truth[j]);
+    }
+  }
+
+  /// A runner for one worker; `share` its cache with the other workers'.
+  std::unique_ptr<episode::EpisodeRunner> runner(const Episode& e, bool share) const {
+    const Setting& s = at(e);
+    auto r = std::make_unique<episode::EpisodeRunner>(s.task, chain_, s.demos.at(e.seed), s.model);
+    if (share) r->share_cache(s.caches.at(e.seed));
+    return r;
+  }
+  const sim::TaskSpec& task(const Episode& e) const { return at(e).task; }
+  const sim::ModelPtr& model(const Episode& e) const { return at(e).model; }
+  /// The episode's target position (a grid target, or session 3's fruit).
+  Eigen::Vector3d target(const Episode& e) const {
+    return e.session == 3 ? at(e).fruits[size_t(e.target)] : at(e).task.target(e.target);
+  }
+  /// The demonstration at the episode's target (NPE's reference).
+  const sim::Demonstration& truth(const Episode& e) const {
+    const Setting& s = at(e);
+    return (e.session == 3 ? s.truth.at(e.seed) : *s.demos.at(e.seed))[size_t(e.target)];
+  }
+
+ private:
+  struct Setting {
+    sim::TaskSpec task;
+    sim::ModelPtr model;
+    std::map<std::uint64_t, episode::Demonstrations> demos;          // by seed
+    std::map<std::uint64_t, std::vector<sim::Demonstration>> truth;  // session 3: at the fruits
+    std::vector<Eigen::Vector3d> fruits;
+    std::map<std::uint64_t, std::shared_ptr<episode::EpisodeCache>> caches;  // by seed
+    std::map<std::uint64_t, std::set<int>> used;  // by seed: the recordings the episodes use
+  };
+  const Setting& at(const Episode& e) const { return settings_.at({e.task, e.session == 3}); }
+
+  const SuiteSpec& suite_;
+  const kinematics::Chain& chain_;
+  std::map<std::pair<std::string, bool>, Setting> settings_;  // (task, on the plant)
+  std::shared_ptr<episode::EpisodeCache> first_cache_;        // whose rollouts every setting shares
+};
+
+/// Renders the episodes the policy selects from a whole suite's rows (in the suite's order),
+/// with `jobs` threads, into renders_dir, and writes its index.md. Returns the GL renderer
+/// ("" when nothing was rendered). Without GL: a warning, and no more rendering.
+std::string render_selected(const SuiteSpec& suite, const std::vector<detail::Row>& rows, const RunOptions& o,
+                            int jobs) {
+  const std::vector<size_t> selected = render::select_for_render(render::parse_render_policy(o.render), rows);
+  if (selected.empty()) return "";
+  std::vector<Episode> chosen;
+  for (size_t i : selected) {
+    const detail::Row& r = rows[i];
+    chosen.push_back({r.session, r.task, method_of(r, suite), r.demo_seed, r.target_id});
+  }
+  const kinematics::Chain chain = io::load_tiago_chain();
+  Settings settings(suite, chain);
+  for (const Episode& e : chosen) settings.prepare(e);
+  settings.record(jobs, o.progress_tty);
+  std::vector<render::RenderedEpisode> rendered(chosen.size());
+  std::atomic<size_t> next{0};
+  std::atomic<bool> no_gl{false};
+  std::mutex mutex;
+  std::string gl;
+  ui::Progress progress("run " + suite.name + " renders", chosen.size(), o.progress_tty);
+  const auto worker = [&]() {
+    for (size_t j = next++; j < chosen.size() && !g_interrupted && !no_gl; j = next++) {
+      const Episode& e = chosen[j];
+      const auto runner = settings.runner(e, false);
+      // session 3's episodes: their own folder and their own group in index.md
+      const std::string group = e.session == 3 ? "harvesting_plant" : e.task;
+      rendered[j] = render::render_episode(*runner, settings.task(e), settings.model(e), e.spec, e.target,
+                                           settings.truth(e), "",
+                                           render::episode_dir(o.renders_dir, group, e.spec, e.target, e.seed),
+                                           o.render_settings);
+      rendered[j].task = group;
+      std::lock_guard<std::mutex> guard(mutex);
+      if (rendered[j].no_gl() && !no_gl.exchange(true)) {
+        std::fprintf(stderr, "furrow: warning: %s; rendering nothing more (as --render none)\n",
+                     rendered[j].error.c_str());
+      }
+      if (gl.empty()) gl = rendered[j].gl_renderer;
+      progress.episode_done(rendered[j].error.empty());
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int t = 0; t < jobs; ++t) threads.emplace_back(worker);
+  for (std::thread& t : threads) t.join();
+  std::vector<render::RenderedEpisode> done;
+  for (render::RenderedEpisode& r : rendered) {
+    if (!r.dir.empty()) done.push_back(std::move(r));
+  }
+  render::write_render_index(o.renders_dir, done, suite.name);
+  return gl;
+}
+
+}  // namespace
+
+RunStats run(const SuiteSpec& suite, const RunOptions& o) {
+  const Clock::time_point started = Clock::now();
+  if (o.shards < 1 || o.shard < 1 || o.shard > o.shards) {
+    throw Error("--shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards) + ": expected I/N with 1 <= I <= N");
+  }
+  check_size(suite, o.shards);
+  const std::vector<Episode> episodes = enumerate(suite);
+  const long n = static_cast<long>(episodes.size());
+  const long first = n * (o.shard - 1) / o.shards, last = n * o.shard / o.shards;
+  const Fingerprint fp = fingerprint(suite);
+  const std::string shard = std::to_string(o.shard) + "/" + std::to_string(o.shards);
+  const std::string journal_path = o.out + "/journal.csv";
+  const journal::RowCheck check = row_check(episodes, first, last);
+  const journal::HeaderCheck same_run = [&](const journal::Header& h) {
+    if (!o.resume) throw Error(journal_path + ": a journal is already there; use --resume to go on, or another --out");
+    check_identity(h, fp, shard, journal_path);
+  };
+  // everything is checked before anything is written: bad input leaves no output
+  std::optional<journal::Contents> journal = journal::read(journal_path, check, same_run);
+  if (!journal) io::check_output_folder(o.out, kResultsMarkers, o.force);
+  refuse_linked_outputs(o.out);
+  const auto missing = [&] {
+    std::vector<long> todo;
+    for (long i = first; i < last; ++i) {
+      if (!journal || !journal->rows.count(i)) todo.push_back(i);
+    }
+    return todo;
+  };
+  std::vector<long> todo = missing();
+
+  // shared, read-only, ready before anything is written: a task, grid or demonstration that
+  // cannot be is bad input, and leaves no output
+  const kinematics::Chain chain = io::load_tiago_chain();
+  Settings settings(suite, chain);
+  for (long i : todo) settings.prepare(episodes[static_cast<size_t>(i)]);
+  const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  settings.record(jobs, o.progress_tty);
+
+  std::error_code ec;
+  std::filesystem::create_directories(o.out, ec);
+  if (ec) throw Error(o.out + ": cannot create the output folder (" + ec.message() + ")");
+  const OutputLock output_lock(o.out);
+  journal = journal::read(journal_path, check, same_run);  // as the lock found it
+  todo = missing();
+  if (journal && journal->dropped_line > 0) {
+    std::fprintf(stderr, "furrow: notice: %s:%d: dropped the last line, cut by a crash; its episode runs again\n",
+                 journal_path.c_str(), journal->dropped_line);
+  }
+  std::map<long, std::string> done = journal ? journal->rows : std::map<long, std::string>{};
+  write_manifest(suite, fp, o, RunStats{}, "none: running");  // first: the folder is furrow's from now on
+  // the suite as it ran stays as it was written first: a resume never rewrites it
+  if (!journal || !io::path_exists(o.out + "/suite.yaml")) {
+    io::write_file_atomically(io::path_under(o.out, "suite.yaml"), suite_text(suite));
+  }
+  std::optional<journal::Writer> writer;
+  if (journal) writer.emplace(journal_path, *journal);
+  else writer.emplace(journal_path, journal::Header{fp.hash, fp.parts, shard});
+  const int timings = io::open_for_append(io::path_under(o.out, "timings.csv"));
+  std::mutex io_mutex;
+  std::set<std::string> method_errors;  // methods whose first method-error was said (under io_mutex)
+  std::atomic<size_t> next{0};
+  RunStats stats;
+  std::string failure;
+  ui::Progress progress("run " + suite.name, todo.size(), o.progress_tty);
+  g_interrupted = 0;
+  std::optional<SignalHandlers> handlers(std::in_place);
+  // an episode whose plan another worker is executing right now waits in `deferred` (instead
+  // of its worker) until the list is done
+  std::deque<long> deferred;
+  const auto worker = [&]() {
+    std::map<std::tuple<std::string, std::uint64_t, bool>, std::unique_ptr<episode::EpisodeRunner>> runners;
+    try {
+      while (!g_interrupted) {
+        long i = -1;
+        const size_t j = next++;
+        if (j < todo.size()) {
+          i = todo[j];
+        } else {
+          std::lock_guard<std::mutex> lock(io_mutex);
+          if (deferred.empty() || !failure.empty()) break;
+          i = deferred.front();
+          deferred.pop_front();
+        }
+        const Episode& e = episodes[static_cast<size_t>(i)];
+        auto& runner = runners[{e.task, e.seed, e.session == 3}];
+        if (!runner) runner = settings.runner(e, true);
+        const std::optional<episode::EpisodeResult> result =
+            j < todo.size() ? runner->try_run_at(e.spec, settings.target(e), e.target, settings.truth(e))
+                            : runner->run_at(e.spec, settings.target(e), e.target, settings.truth(e));
+        if (!result) {
+          std::lock_guard<std::mutex> lock(io_mutex);
+          deferred.push_back(i);
+          continue;
+        }
+        const episode::EpisodeResult& r = *result;
+        const std::string text = row(e, r);
+        char times[160];
+        const int length = std::snprintf(times, sizeof times, "%ld,%.3f,%.3f,%.3f,%.3f,%.3f\n", i, r.plan_ms, r.ik_ms,
+                                         r.sim_ms, r.execution.physics_ms, r.total_ms);
+        std::lock_guard<std::mutex> lock(io_mutex);
+        writer->append(i, text);  // the writer syncs it at once, in its own thread
+        done[i] = text;
+        if (::write(timings, times, size_t(length)) != length) {
+          // timings are not results: a lost line costs nothing but that episode's timing
+        }
+        if (r.reason == "method-error" && method_errors.insert(e.spec.label()).second) {
+          // the first per method: episodes.csv has the reason, the program's own words are here
+          progress.note(e.spec.label() + " (" + e.task + ", target " + std::to_string(e.target) + "): method-error: " + r.detail);
+        }
+        ++stats.ran;
+        stats.failed += !r.success;
+        progress.episode_done(r.success);
+      }
+    } catch (const std::exception& ex) {
+      std::lock_guard<std::mutex> lock(io_mutex);
+      if (failure.empty()) failure = ex.what();
+      next = todo.size();
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int t = 0; t < jobs; ++t) threads.emplace_back(worker);
+  for (std::thread& t : threads) t.join();
+  ::close(timings);
+  try {
+    writer->close();
+  } catch (const Error& e) {
+    if (failure.empty()) failure = e.what();
+  }
+  if (!failure.empty()) throw Error(failure);
+  stats.interrupted = g_interrupted != 0;
+  stats.signal = g_interrupted;
+
+  stats.complete = done.size() == episodes.size();
+  std::string gl = "none: this run renders nothing";
+  if (stats.complete) {
+    const bool rendering = o.render != "none" && !stats.interrupted;
+    const detail::Results results = write_results(suite, done, o.out, rendering ? o.renders_dir : "");
+    stats.wall_s = std::chrono::duration<double>(Clock::now() - started).count();
+    if (rendering) {  // Ctrl-C here stops the renders; the results are written
+      const Clock::time_point t0 = Clock::now();
+      const std::string used = render_selected(suite, results.rows, o, jobs);
+      stats.render_s = std::chrono::duration<double>(Clock::now() - t0).count();
+      if (!used.empty()) gl = used;
+    }
+  } else {
+    stats.wall_s = std::chrono::duration<double>(Clock::now() - started).count();
+  }
+  stats.interrupted = g_interrupted != 0;
+  stats.signal = g_interrupted;
+  handlers.reset();
+  write_manifest(suite, fp, o, stats, gl);
+  return stats;
+}
+
+void merge(const SuiteSpec& suite, const std::vector<std::string>& dirs, const std::string& out, bool force) {
+  check_size(suite, 0);
+  const std::vector<Episode> episodes = enumerate(suite);
+  const long n = static_cast<long>(episodes.size());
+  const journal::RowCheck check = row_check(episodes, 0, n);
+  const Fingerprint fp = fingerprint(suite);
+  std::map<long, std::string> all;
+  std::map<long, size_t> holder;  // which folder holds each episode
+  std::vector<journal::Header> headers;
+  for (size_t d = 0; d < dirs.size(); ++d) {
+    const std::string& dir = dirs[d];
+    for (size_t e = 0; e < d; ++e) {
+      std::error_code ec;
+      if (std::filesystem::equivalent(dirs[e], dir, ec)) throw Error("merge: " + dir + " is given twice");
+    }
+    const std::optional<journal::Contents> c = journal::read(dir + "/journal.csv", check, [&](const journal::Header& h) {
+      if (headers.empty()) check_same_suite(h, fp, dirs.front() + "/journal.csv");
+      if (!headers.empty() && h.fingerprint != headers.front().fingerprint) {
+        throw Error("merge: " + dir + " is another run than " + dirs.front() + ": " +
+                    fingerprint_difference(h.parts, headers.front().parts, "in " + dir, "in " + dirs.front()));
+      }
+    });
+    if (!c) throw Error("merge: " + dir + ": no journal.csv (not the --out of a shard of furrow run)");
+    for (const auto& [i, text] : c->rows) {
+      if (holder.count(i)) {
+        const size_t other = holder[i];
+        throw Error("merge: " + dirs[other] + " (shard " + headers[other].shard + ") and " + dir + " (shard " +
+                    c->header.shard + ") both hold episode " + std::to_string(i) + ": give each shard once");
+      }
+      holder[i] = d;
+      all[i] = text;
+    }
+    headers.push_back(c->header);
+  }
+  if (static_cast<long>(all.size()) != n) {
+    long a = 0;
+    while (all.count(a)) ++a;
+    long b = a;
+    while (b + 1 < n && !all.count(b + 1)) ++b;
+    const std::string& split = headers.front().shard;
+    const long shards = std::stol(split.substr(split.find('/') + 1));
+    long which = 1;
+    while (n * which / shards <= a) ++which;
+    throw Error("merge: the folders hold " + std::to_string(all.size()) + " of the suite's " + std::to_string(n) +
+                " episodes; episodes " + std::to_string(a) + ".." + std::to_string(b) + " are in none of them (shard " +
+                std::to_string(which) + "/" + std::to_string(shards) + ": not given, or not finished: --resume it)");
+  }
+  for (const std::string& dir : dirs) {
+    std::error_code ec;
+    if (std::filesystem::equivalent(dir, out, ec)) throw Error("merge: --out " + out + " is one of the shards' folders");
+  }
+  const std::optional<journal::Contents> existing = journal::read(out + "/journal.csv", check, [&](const journal::Header& h) {
+    if (h.fingerprint != headers.front().fingerprint) {
+      throw Error(out + "/journal.csv: the folder holds another run: " +
+                  fingerprint_difference(h.parts, headers.front().parts, "there", "in the shards") + "; use another --out");
+    }
+  });
+  if (!existing) io::check_output_folder(out, kResultsMarkers, force);
+  refuse_linked_outputs(out);
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) throw Error(out + ": cannot create the output folder (" + ec.message() + ")");
+  const OutputLock output_lock(out);
+  io::write_file_atomically(io::path_under(out, "suite.yaml"), io::read_text(dirs.front() + "/suite.yaml"));
+  std::string text = journal::header_line({headers.front().fingerprint, headers.front().parts, "1/1"});
+  for (const auto& [i, r] : all) text += journal::episode_line(i, r);
+  io::write_file_atomically(io::path_under(out, "journal.csv"), text);
+  nlohmann::json m = {{"suite", suite.name},      {"fingerprint", headers.front().fingerprint},
+                      {"fingerprint_parts", headers.front().parts}, {"merged_from", dirs},
+                      {"complete", true},         {"git_revision", git_revision()}};
+  io::write_file_atomically(io::path_under(out, "manifest.json"), m.dump(2) + "\n");
+  write_results(suite, all, out, "");
+}
+
+void report(const std::string& dir) {
+  const SuiteSpec suite = load_suite(dir + "/suite.yaml");
+  check_size(suite, 0);
+  const std::vector<Episode> episodes = enumerate(suite);
+  const std::string path = dir + "/journal.csv";
+  const Fingerprint fp = fingerprint(suite);
+  const std::optional<journal::Contents> journal =
+      journal::read(path, row_check(episodes, 0, long(episodes.size())), [&](const journal::Header& h) {
+        check_same_suite(h, fp, path);
+        if (h.fingerprint != fp.hash) {  // the same suite, other files: the report is the journal's
+          std::fprintf(stderr, "furrow: warning: %s: files changed since the run (%s)\n", path.c_str(),
+                       fingerprint_difference(h.parts, fp.parts, "then", "now").c_str());
+        }
+      });
+  if (!journal) throw Error(path + ": no journal: not the output folder of a furrow run");
+  const size_t n = episodes.size();
+  if (journal->rows.size() != n) {
+    throw Error(path + ": holds " + std::to_string(journal->rows.size()) + " of the suite's " +
+                std::to_string(n) + " episodes; finish the run with --resume (or merge its shards) first");
+  }
+  refuse_linked_outputs(dir);
+  const OutputLock output_lock(dir);
+  write_results(suite, journal->rows, dir, "");
+}
+
+}  // namespace furrow::suite
