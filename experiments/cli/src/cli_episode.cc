@@ -25,12 +25,8 @@ struct EpisodeOptions {
 };
 
 episode::MethodSpec method_spec(const EpisodeOptions& o) {
-  episode::MethodSpec spec;
-  spec.method = o.method;
-  spec.db_size = o.db_size;
-  if (spec.db_size == 0 && o.method != episode::kReplay) spec.db_size = generalize::method(o.method).default_db_size();
-  spec.workspace_guard = o.guard;
-  return spec;
+  const int db = o.db_size == 0 && o.method != episode::kReplay ? generalize::method(o.method).default_db_size() : o.db_size;
+  return episode::MethodSpec(o.method, db, o.guard);
 }
 
 /// The task's runner: demonstrations from --demos, or recorded now with the default seed; on the

@@ -75,10 +75,7 @@ RenderedEpisode render_result(const episode::EpisodeResult& result, const sim::T
                               sim::EpisodeRenderer* renderer) {
   RenderedEpisode out;
   out.task = result.task;
-  episode::MethodSpec spec;
-  spec.method = result.method;
-  spec.db_size = result.db_size;
-  spec.workspace_guard = result.workspace_guard;
+  const episode::MethodSpec spec(result.method, result.db_size, result.workspace_guard);
   out.method = spec.label();
   out.target_id = result.target_id;
   out.title = title.empty() ? episode_title(result, spec) : title;

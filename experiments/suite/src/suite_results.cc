@@ -25,11 +25,7 @@ constexpr double kSessionOneSr = 90.0;  // M_i: the smallest k with SR above thi
 constexpr double kAlpha = 0.05;         // Bonferroni: p < alpha / N_c
 
 std::string label_of(const std::string& method, int db_size, bool guard) {
-  episode::MethodSpec s;
-  s.method = method;
-  s.db_size = db_size;
-  s.workspace_guard = guard;
-  return s.label();
+  return episode::MethodSpec(method, db_size, guard).label();
 }
 
 nlohmann::json moments(const std::vector<double>& v) {
