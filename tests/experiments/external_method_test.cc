@@ -182,6 +182,10 @@ TEST(ExternalMethod, ASignalIsNamed) {
   EXPECT_EQ(p.error, "'python3' was killed by signal 9 (SIGKILL)");
 }
 
+/// A timeout that leaves Python time to start and write its first line on a loaded machine (it
+/// takes 0.05 s when idle, and more than 0.5 s with other builds and suites running) [s].
+constexpr double kSlowStart = 3.0;
+
 TEST(ExternalMethod, TimeoutKillsTheProgramAndWhatItStarted) {
   const testing::ScratchDir dir;
   const std::string pid_file = dir.file("child.pid");
@@ -195,12 +199,12 @@ TEST(ExternalMethod, TimeoutKillsTheProgramAndWhatItStarted) {
                                      "', 'w').write(str(child.pid))\n"
                                      "sys.stderr.write('planning...\\n'); sys.stderr.flush()\n"
                                      "time.sleep(10)\n"),
-                          0.5, two_segment_request());
+                          kSlowStart, two_segment_request());
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_FALSE(p.ok);
   EXPECT_EQ(p.error,
-            "'python3' ran past its timeout of 0.5 s and was killed (stderr: planning...)");
-  EXPECT_LT(s, 5.0) << "not killed at the timeout";  // 10 s had it waited for the program
+            "'python3' ran past its timeout of 3 s and was killed (stderr: planning...)");
+  EXPECT_LT(s, 8.0) << "not killed at the timeout";  // 10 s had it waited for the program
   // the program's own child (same process group) is dead too: gone, or a zombie that init has
   // not reaped yet (some container inits take seconds)
   const pid_t child = std::atoi(testing::read_file(pid_file).c_str());
