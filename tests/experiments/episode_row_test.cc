@@ -116,9 +116,7 @@ TEST(EpisodeRow, EachBadCellNamesItsColumnAndValue) {
     }
     std::vector<std::string> cells = good;
     cells[i] = "1x";
-    std::string line;
-    for (std::size_t j = 0; j < cells.size(); ++j) line += (j ? "," : "") + cells[j];
-    const std::string e = error_of(line);
+    const std::string e = error_of(io::join(cells, ","));
     EXPECT_NE(e.find("episodes.csv:5: column '" + names[i] + "': '1x' is not"), std::string::npos) << e;
     ++checked;
   }
@@ -130,9 +128,7 @@ std::string with_cell(const std::string& name, const std::string& value) {
   const std::vector<std::string> names = io::split(csv_header(), ',');
   std::vector<std::string> cells = io::split(format_row(unusual_row()), ',');
   cells.at(std::size_t(std::find(names.begin(), names.end(), name) - names.begin())) = value;
-  std::string line;
-  for (std::size_t j = 0; j < cells.size(); ++j) line += (j ? "," : "") + cells[j];
-  return line;
+  return io::join(cells, ",");
 }
 
 TEST(EpisodeRow, RefusesWhatItCouldNotHaveWritten) {

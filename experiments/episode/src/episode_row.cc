@@ -136,9 +136,9 @@ std::string csv_text(const std::string& text) {
 }
 
 std::string csv_header() {
-  std::string out;
-  for (const Column& c : kColumns) out += (out.empty() ? "" : ",") + std::string(c.name);
-  return out;
+  std::vector<std::string> names;
+  for (const Column& c : kColumns) names.emplace_back(c.name);
+  return io::join(names, ",");
 }
 
 std::string format_row(const EpisodeRow& row) {

@@ -48,6 +48,12 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
+std::string join(const std::vector<std::string>& items, const std::string& sep) {
+  std::string out;
+  for (size_t i = 0; i < items.size(); ++i) out += (i ? sep : "") + items[i];
+  return out;
+}
+
 std::string format_double(double value) {
   char buf[64];
   const auto result = std::to_chars(buf, buf + sizeof(buf), value);

@@ -16,12 +16,6 @@
 namespace furrow::io {
 namespace {
 
-std::string join(const std::vector<std::string>& items) {
-  std::string s;
-  for (const std::string& i : items) s += (s.empty() ? "" : ";") + i;
-  return s;
-}
-
 std::string file_stem(const sim::TaskSpec& task, int id) {
   if (!is_valid_name(task.name)) throw Error(task.source + ": task " + name_problem(task.name));
   return task.name + "_" + std::to_string(id);
@@ -70,8 +64,8 @@ void write_demos(const std::string& dir, const sim::TaskSpec& task,
     }
     index += std::to_string(d.target_id) + "," + format_double(d.target.x()) + "," +
              format_double(d.target.y()) + "," + format_double(d.target.z()) + "," + stem +
-             "_joints.csv," + stem + "_tool.csv," + format_double(d.duration()) + "," + join(ends) +
-             "," + join(d.segment_names) + "," + join(events) + "," + std::to_string(d.key_sample) + "," + join(moves) +
+             "_joints.csv," + stem + "_tool.csv," + format_double(d.duration()) + "," + join(ends, ";") +
+             "," + join(d.segment_names, ";") + "," + join(events, ";") + "," + std::to_string(d.key_sample) + "," + join(moves, ";") +
              "\n";
   }
   sync_file_system(dir);  // the recordings on disk (one sync, not one per file), then their index

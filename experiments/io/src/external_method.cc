@@ -32,12 +32,6 @@ const std::vector<std::string> kToolColumns = {"x", "y", "z", "qw", "qx", "qy", 
 constexpr const char* kPlanFile = "PLAN.csv";
 constexpr size_t kMaxQuotedHeader = 200;
 
-std::string join(const std::vector<std::string>& items, const std::string& sep) {
-  std::string out;
-  for (size_t i = 0; i < items.size(); ++i) out += (i ? sep : "") + items[i];
-  return out;
-}
-
 std::string_view trim_view(std::string_view s) {
   const char* ws = " \t\r\n";
   const size_t a = s.find_first_not_of(ws);

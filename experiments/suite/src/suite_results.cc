@@ -24,10 +24,6 @@ namespace {
 constexpr double kSessionOneSr = 90.0;  // M_i: the smallest k with SR above this [%]
 constexpr double kAlpha = 0.05;         // Bonferroni: p < alpha / N_c
 
-std::string label_of(const std::string& method, int db_size, bool guard) {
-  return episode::MethodSpec(method, db_size, guard).label();
-}
-
 nlohmann::json moments(const std::vector<double>& v) {
   return {{"mean", v.empty() ? NAN : stats::mean(v)}, {"sd", v.size() < 2 ? NAN : stats::standard_deviation(v)}};
 }
@@ -62,7 +58,7 @@ nlohmann::json pairwise_wilcoxon(const std::vector<const Row*>& rows, double Row
   std::map<std::string, std::map<std::pair<std::uint64_t, int>, double>> by_method;
   for (const Row* r : rows) {
     // the replay's indices are zero by construction: nothing to compare
-    if (r->method != episode::kReplay) by_method[label_of(r->method, r->db_size, false)][{r->demo_seed, r->target_id}] = (*r).*index;
+    if (r->method != episode::kReplay) by_method[episode::MethodSpec(r->method, r->db_size).label()][{r->demo_seed, r->target_id}] = (*r).*index;
   }
   std::vector<std::string> names;
   for (const auto& [m, v] : by_method) names.push_back(m);
@@ -91,7 +87,7 @@ nlohmann::json pairwise_wilcoxon(const std::vector<const Row*>& rows, double Row
 
 }  // namespace
 
-std::string label_of(const Row& r) { return label_of(r.method, r.db_size, r.workspace_guard); }
+std::string label_of(const Row& r) { return episode::MethodSpec(r.method, r.db_size, r.workspace_guard).label(); }
 
 Results summarize(const SuiteSpec& suite, const std::map<long, std::string>& journal) {
   Results out;

@@ -42,6 +42,9 @@ std::string trim(const std::string& s);
 /// The pieces of `s` between the separators `sep` (a trailing separator adds no empty piece).
 std::vector<std::string> split(const std::string& s, char sep);
 
+/// `items` with `sep` between them.
+std::string join(const std::vector<std::string>& items, const std::string& sep);
+
 /// Shortest decimal text that parses back to exactly `value`.
 std::string format_double(double value);
 
