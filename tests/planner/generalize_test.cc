@@ -71,15 +71,16 @@ TEST(Proposed2, InterpolatesWeightsPerDofWithEq8AndTauWithProjection) {
   EXPECT_NEAR(plan.dmp.tau, 2.0 + lambda * 1.0, 1e-12);
 }
 
-TEST(Proposed2, EqualDemoGoalsOnADofUseTheProjectionWeightAndWarn) {
+TEST(Proposed2, EqualDemoGoalsOnADofUseTheProjectionWeightAndSaySo) {
   const Eigen::Vector2d start(0.3, 0.9);
   const std::vector<Example> ex = {
       example(reach(start, {0.5, 0.5}, 0.05, 2.0), dmp::Formulation::kRelative),
       example(reach(start, {0.8, 0.5}, 0.15, 2.0), dmp::Formulation::kRelative)};
   const Eigen::Vector2d g(0.65, 0.5);
   const Generalization plan = make_method("proposed-2")->generalize(ex, query_for(ex[0], g));
-  ASSERT_EQ(plan.warnings.size(), 1u);
-  EXPECT_NE(plan.warnings[0].find("DoF 'z'"), std::string::npos) << plan.warnings[0];
+  EXPECT_TRUE(plan.warnings.empty());  // a documented fallback, not a warning
+  ASSERT_EQ(plan.notes.size(), 1u);
+  EXPECT_NE(plan.notes[0].find("DoF 'z'"), std::string::npos) << plan.notes[0];
   const Eigen::VectorXd w0 = ex[0].dmp.weights.row(1), w2 = ex[1].dmp.weights.row(1);
   EXPECT_LT((plan.dmp.weights.row(1).transpose() - (w0 + 0.5 * (w2 - w0))).norm(), 1e-9);
 }

@@ -196,6 +196,7 @@ void run_generalize(const GeneralizeOptions& o) {
   }
   const generalize::Generalization plan = method->generalize(examples, query);
   for (const std::string& w : plan.warnings) warn(o.method + ": " + w);
+  for (const std::string& n : plan.notes) std::fprintf(stderr, "furrow: note: %s: %s\n", o.method.c_str(), n.c_str());
   const double dt = o.dt == -1.0 ? plan.dmp.dt : o.dt;
   check_step(dt, "--dt");
   check_samples(plan.dmp.tau, dt);

@@ -452,6 +452,10 @@ struct EpisodeRunner::Impl {
         const std::string text = "segment '" + seg.name + "': " + w;
         if (seen_warnings.insert(text).second) out.warnings.push_back(text);
       }
+      for (const std::string& w : g.notes) {
+        const std::string text = "segment '" + seg.name + "': " + w;
+        if (seen_warnings.insert(text).second) out.notes.push_back(text);
+      }
       out.extrapolated = out.extrapolated || g.extrapolated;
       const Trajectory traj = rollout(g.dmp, dt());
       const int n = traj.n_samples() - 1;
@@ -928,6 +932,10 @@ std::string format_result_table(const EpisodeResult& r) {
   line("extrapolated", r.extrapolated ? "yes" : "no");
   line("time [ms]", "plan " + format_sig(r.plan_ms, 4) + ", IK " + format_sig(r.ik_ms, 4) + ", sim " + format_sig(r.sim_ms, 4) +
                         ", total " + format_sig(r.total_ms, 4));
+  if (!r.plan.notes.empty()) {
+    line("notes", std::to_string(r.plan.notes.size()) + " of the method's documented fallbacks (such as a DoF whose "
+                  "two demonstrations end alike); --json lists them");
+  }
   for (const std::string& w : r.plan.warnings) line("warning", w);
   return s;
 }
@@ -958,6 +966,7 @@ std::string format_result_json(const EpisodeResult& r) {
   j["extrapolated"] = r.extrapolated;
   j["demos_used"] = r.plan.demos_used;
   j["warnings"] = r.plan.warnings;
+  j["notes"] = r.plan.notes;
   j["time_ms"] = {{"plan", r.plan_ms}, {"ik", r.ik_ms}, {"sim", r.sim_ms}, {"total", r.total_ms}};
   nlohmann::json contacts = nlohmann::json::array();
   for (const sim::ContactEvent& c : r.execution.collisions) {

@@ -40,7 +40,7 @@ class Proposed2 : public Method {
         lambda_d = (query.g(d) - a.g(d)) / span;
         outside = outside || lambda_d < -kRangeTol || lambda_d > 1.0 + kRangeTol;
       } else {
-        out.warnings.push_back(
+        (same_targets ? out.warnings : out.notes).push_back(
             "DoF '" + p.dof_names[d] + "': both demonstrations end at " + format_sig(a.g(d), 6) +
             (std::abs(span) > 0.0 ? " (within " + format_sig(std::abs(span), 6) + ")" : std::string()) +
             (same_targets ? ", and their targets coincide: using the first demonstration's weights"

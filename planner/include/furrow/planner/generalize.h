@@ -68,7 +68,11 @@ struct Query {
 /// A planned DMP and what the method had to say about it.
 struct Generalization {
   dmp::DmpParams dmp;                 ///< ready to roll out
-  std::vector<std::string> warnings;  ///< equal demo goals, extrapolation, ...
+  std::vector<std::string> warnings;  ///< coinciding demos, extrapolation, a mirrored shape, ...
+  /// Where the rule has a defined fallback, applied as documented: proposed-2's DoFs whose two
+  /// demonstrations end alike (Eq. 8's denominator vanishes there, so the projection weight is
+  /// used). Expected on every task, so counted rather than warned.
+  std::vector<std::string> notes;
   bool extrapolated = false;          ///< the query target lies outside the demonstrated range
   std::vector<int> examples_used;     ///< indices into the examples given
 };

@@ -104,6 +104,7 @@ struct TaskPlan {
   int key_sample = 0;
   std::vector<int> demos_used;      ///< target ids
   std::vector<std::string> warnings;
+  std::vector<std::string> notes;   ///< the methods' documented fallbacks (generalize.h), per segment
   bool extrapolated = false;
   std::string method_error;         ///< why an external method gave no plan, "" if it gave one
   std::string degenerate;           ///< why a conventional fit is undefined, "" if it is not
