@@ -75,7 +75,31 @@ std::string failure_list(const json& failures, size_t most = 99) {
   return s.empty() ? "none" : s;
 }
 
-/// An SR: over several demonstrators their mean ± SD, else the one value.
+/// An SR from fewer episodes than this per demonstrator is flagged as a small sample: one
+/// episode then moves it by more than 10 points.
+constexpr int kSmallSample = 10;
+/// The mark of a small sample and the note that explains it below a table.
+constexpr const char* kSmallMark = " †";
+std::string small_sample_note() {
+  return "† from fewer than " + std::to_string(kSmallSample) + " episodes per demonstrator: one episode moves "
+         "the SR by 100/n points (33 at n = 3). Read it as a smoke test of the method, not as its rate.\n\n";
+}
+
+/// Episodes per demonstrator behind a group's SR.
+double per_demonstrator(const json& g) {
+  const size_t seeds = std::max<size_t>(1, g.value("sr_by_seed", json::object()).size());
+  return number(g, "n") / double(seeds);
+}
+
+/// An SR: over several demonstrators their mean ± SD, else the one value; kSmallMark after it
+/// (and `small` set) when it stands on fewer than kSmallSample episodes per demonstrator.
+std::string sr_text(const json& g, const char* pooled, const char* over_seeds, bool& small) {
+  const json& m = g.value(over_seeds, json::object());
+  const bool few = per_demonstrator(g) < kSmallSample;
+  small = small || few;
+  return (std::isfinite(number(m, "sd")) ? mean_sd(m, 0) : cell(number(g, pooled), 0)) + (few ? kSmallMark : "");
+}
+/// The same in prose: no mark.
 std::string sr_text(const json& g, const char* pooled, const char* over_seeds) {
   const json& m = g.value(over_seeds, json::object());
   return std::isfinite(number(m, "sd")) ? mean_sd(m, 0) : cell(number(g, pooled), 0);
@@ -213,6 +237,14 @@ std::string figures_section(const SuiteSpec& suite, const json& summary, bool gu
     md << "- **Fig. 9 (session 2, SR).** Mean SR over the tasks: replay " << cell(ceiling, 0) << " %, proposed-2 "
        << cell(proposed, 0) << " %, conventional-db " << cell(db, 0) << " %, conventional-1 "
        << cell(single, 0) << " % (the paper: 95.6 %, > 90 %, about 52 % on digging and seeding). ";
+    double fewest = INFINITY;  // episodes per demonstrator behind an SR
+    for (const auto& [task, ms] : s2.items()) {
+      for (const auto& [label, g] : ms.items()) fewest = std::min(fewest, per_demonstrator(g));
+    }
+    if (fewest < kSmallSample) {
+      md << "Some SRs stand on " << cell(fewest, 0) << " targets per demonstrator (†): a ranking on them is a "
+            "smoke test, not a finding; the paper suite runs 25. ";
+    }
     if (!std::isfinite(proposed) || !std::isfinite(single) || !std::isfinite(db)) {
       md << "The suite does not run all of proposed-2, conventional-db and conventional-1, so the paper's ranking "
             "is not compared.";
@@ -341,6 +373,7 @@ std::string report_markdown(const SuiteSpec& suite, const json& summary, const s
           "The paper: proposed-2 and conventional-db > 90 % on every task (mean 95.6 %), conventional-1 about "
           "52 % on digging and seeding.\n\n| task | method | SR | paper rule | NPE | HLI [m/s²] | DBT [min] | "
           "max NPE (paper) | failures | first collisions |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    bool small = false;
     for (const auto& [task, ms] : s2.items()) {
       for (const std::string& label : methods_of(s2, task, guard)) {
         const json& g = ms.at(label);
@@ -348,15 +381,16 @@ std::string report_markdown(const SuiteSpec& suite, const json& summary, const s
         const double max_npe = summary.contains("max_npe") && summary.at("max_npe").contains(task)
                                    ? number(summary.at("max_npe").at(task), label.c_str())
                                    : NAN;
-        md << "| " << task << " | " << label << " | " << sr_text(g, "sr", "sr_over_seeds") << " | "
-           << sr_text(g, "paper_sr", "paper_sr_over_seeds") << " | " << mean_sd(g.at("npe"), 3) << " | "
+        md << "| " << task << " | " << label << " | " << sr_text(g, "sr", "sr_over_seeds", small) << " | "
+           << sr_text(g, "paper_sr", "paper_sr_over_seeds", small) << " | " << mean_sd(g.at("npe"), 3) << " | "
            << mean_sd(g.at("hli"), 2) << " | " << cell(number(g, "dbt_minutes"), 0) << " | "
            << cell(max_npe, 3) << (paper_max == kPaperMaxNpe.end() ? "" : " (" + cell(paper_max->second, 2) + ")")
            << " | " << failure_list(g.value("failures", json::object())) << " | "
            << failure_list(g.value("collision_pairs", json::object()), 3) << " |\n";
       }
     }
-    md << image_link(plots, "fig9", "Fig. 9: NPE, HLI, DBT and SR per method and task")
+    md << (small ? "\n" + small_sample_note() : "")
+       << image_link(plots, "fig9", "Fig. 9: NPE, HLI, DBT and SR per method and task")
        << image_link(plots, "fig10", "Fig. 10: NPE over the target grid") << image_link(plots, "fig11", "Fig. 11")
        << "\n";
 
@@ -386,14 +420,15 @@ std::string report_markdown(const SuiteSpec& suite, const json& summary, const s
           "rad, SR 100 %.\n\n| method | position error [mm] | orientation error [rad] | SR [%] | failures | first "
           "collisions |\n|---|---|---|---|---|---|\n";
     const json& s3 = summary.at("sessions").at("3");
+    bool small = false;
     for (const std::string& label : methods_of(s3, "harvesting", guard)) {
       const json& g = s3.at("harvesting").at(label);
       md << "| " << label << " | " << mean_sd(g.at("grasp_position_error"), 1, 1000.0) << " | "
-         << mean_sd(g.at("grasp_orientation_error"), 3) << " | " << sr_text(g, "sr", "sr_over_seeds") << " | "
+         << mean_sd(g.at("grasp_orientation_error"), 3) << " | " << sr_text(g, "sr", "sr_over_seeds", small) << " | "
          << failure_list(g.value("failures", json::object())) << " | "
          << failure_list(g.value("collision_pairs", json::object()), 3) << " |\n";
     }
-    md << "\nThe grasp errors are measured where the execution reached the grasp (rows that failed before it are "
+    md << (small ? "\n" + small_sample_note() : "") << "\nThe grasp errors are measured where the execution reached the grasp (rows that failed before it are "
           "left out of the mean). furrow's errors are those of a simulated servo tracking a planned path; the "
           "paper's include a real robot's calibration and perception. The plant's leaves yield and its stems are "
           "sprung (`models/scenes/harvesting_plant.xml`); its fruits sit in 3-D around the lab's vertical grid, so "
@@ -419,7 +454,10 @@ namespace {
 /// Every string in a script: gnuplot's quoting, which refuses control characters.
 std::string gp(const std::string& s) { return io::gnuplot_quote(s); }
 
-const char* kColours[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02", "#a6761d", "#666666"};
+/// One colour per series (Dark2 and Paired): a suite's methods fit before any repeats.
+const char* kColours[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02",
+                          "#a6761d", "#666666", "#1f78b4", "#b15928", "#fb9a99", "#000000"};
+constexpr size_t kNumColours = sizeof kColours / sizeof kColours[0];
 
 /// Fig. 8: session 1's SR and NPE against the number of demonstrations, one line per task.
 std::string fig8_script(const SuiteSpec& suite, const json& s1, bool guard) {
@@ -443,12 +481,12 @@ std::string fig8_script(const SuiteSpec& suite, const json& s1, bool guard) {
     << suite.n_targets() + 0.5 << ",90 nohead dt 2 lc rgb 'black'\n"
     << "plot ";
   for (size_t i = 0; i < tasks.size(); ++i) {
-    s << (i ? ", " : "") << "$d index " << i << " using 1:2 with linespoints lw 2 pt 7 lc rgb '" << kColours[i % 8]
+    s << (i ? ", " : "") << "$d index " << i << " using 1:2 with linespoints lw 2 pt 7 lc rgb '" << kColours[i % kNumColours]
       << "' title " << gp(tasks[i]);
   }
   s << "\nunset arrow 1\nset ylabel 'NPE'\nset yrange [0:*]\nset xlabel 'demonstrations in the database (k)'\nplot ";
   for (size_t i = 0; i < tasks.size(); ++i) {
-    s << (i ? ", " : "") << "$d index " << i << " using 1:3:4 with yerrorlines lw 2 pt 7 lc rgb '" << kColours[i % 8]
+    s << (i ? ", " : "") << "$d index " << i << " using 1:3:4 with yerrorlines lw 2 pt 7 lc rgb '" << kColours[i % kNumColours]
       << "' title " << gp(tasks[i]);
   }
   s << "\nunset multiplot\n";
@@ -459,9 +497,11 @@ std::string fig8_script(const SuiteSpec& suite, const json& s1, bool guard) {
 /// NPE (HLI) differs significantly from proposed-2's (Wilcoxon, Bonferroni).
 std::string fig9_script(const SuiteSpec& suite, const json& summary, bool guard) {
   const json& s2 = summary.at("sessions").at("2");
-  // one series per method; conventional-db's database size (M_i) differs from task to task
-  const auto series_of = [](const std::string& label) {
-    return base_method(label) == "conventional-db" && label.find("/") != std::string::npos ? std::string("conventional-db/M_i") : label;
+  // one series per method; with session 1, conventional-db's database size is each task's M_i
+  const bool m_i = summary.contains("M_i");
+  const auto series_of = [m_i](const std::string& label) {
+    if (!m_i || base_method(label) != "conventional-db" || label.find('/') == std::string::npos) return label;
+    return "conventional-db/M_i" + std::string(label.find("+guard") != std::string::npos ? "+guard" : "");
   };
   std::vector<std::string> tasks, methods;
   std::map<std::pair<std::string, std::string>, std::string> label_of;  // (task, series) -> label
@@ -482,6 +522,10 @@ std::string fig9_script(const SuiteSpec& suite, const json& summary, bool guard)
     }
     return std::string("\"\"");
   };
+  double fewest = INFINITY;  // episodes per demonstrator behind an SR
+  for (const auto& [task, ms] : s2.items()) {
+    for (const auto& [label, g] : ms.items()) fewest = std::min(fewest, per_demonstrator(g));
+  }
   const double width = 0.8 / std::max<size_t>(methods.size(), 1);
   std::ostringstream s;
   struct Panel {
@@ -510,7 +554,10 @@ std::string fig9_script(const SuiteSpec& suite, const json& summary, bool guard)
     s << "EOD\n";
   }
   s << "set terminal pngcairo size 1400,900 font 'sans,11'\nset output out\nset datafile missing 'nan'\n"
-    << "set multiplot layout 2,2 title " << gp("Session 2 (suite " + suite.name + "): mean and SD over the targets; * p < 0.05/N_c against proposed-2") << "\n"
+    << "set multiplot layout 2,2 title "
+    << gp("Session 2 (suite " + suite.name + "): mean and SD over the targets; * p < 0.05/N_c against proposed-2" +
+          (fewest < kSmallSample ? "; small sample: some SRs stand on " + cell(fewest, 0) + " targets per demonstrator" : ""))
+    << "\n"
     << "set grid ytics\nset style fill solid 0.8 border -1\nset boxwidth " << width << "\nset xrange [-0.6:"
     << double(tasks.size()) - 0.4 << "]\nset xtics (";
   for (size_t t = 0; t < tasks.size(); ++t) s << (t ? ", " : "") << gp(tasks[t]) << " " << t;
@@ -518,7 +565,7 @@ std::string fig9_script(const SuiteSpec& suite, const json& summary, bool guard)
   for (int p = 0; p < 4; ++p) {
     s << "set title " << gp(panels[p].title) << "\nset yrange [0:*]\nplot ";
     for (size_t m = 0; m < methods.size(); ++m) {
-      s << (m ? ", " : "") << "$p" << p << " index " << m << " using 1:2 with boxes lc rgb '" << kColours[m % 8]
+      s << (m ? ", " : "") << "$p" << p << " index " << m << " using 1:2 with boxes lc rgb '" << kColours[m % kNumColours]
         << "' title " << (p == 0 ? gp(methods[m]) : "''") << ", $p" << p << " index " << m
         << " using 1:2:3 with yerrorbars lc rgb 'black' pt 0 notitle, $p" << p << " index " << m
         << " using 1:($2+$3):4 with labels offset 0,0.6 font ',14' notitle";
@@ -553,26 +600,31 @@ std::string fig10_script(const SuiteSpec& suite, const sim::TaskSpec& task, cons
   std::ostringstream s;
   const int cols = std::min<int>(3, static_cast<int>(methods.size()));
   const int lines = (static_cast<int>(methods.size()) + cols - 1) / std::max(cols, 1);
+  // each run target a filled cell, so that a grid the suite ran in part is a heat map too
   s << "set terminal pngcairo size " << 420 * cols << "," << 380 * lines + 60 << " font 'sans,10'\nset output out\n"
-    << "set datafile missing 'nan'\nset multiplot layout " << lines << "," << cols << " title "
-    << gp("NPE over the " + task.name + " target grid (suite " + suite.name + "); red: the demonstrations the method uses") << "\n"
+    << "set multiplot layout " << lines << "," << cols << " title "
+    << gp("NPE over the " + task.name + " target grid (suite " + suite.name + "); grey: not run; red dots: the "
+          "demonstrations the method uses") << "\n"
     << "set palette defined (0 '#ffffcc', 0.5 '#fd8d3c', 1 '#800026')\nset cbrange [0:" << (top > 0 ? top : 1.0)
     << "]\nset size ratio -1\nset xrange [-0.5:" << task.columns - 0.5 << "]\nset yrange [-0.5:" << task.rows - 0.5
-    << "]\nset xtics 1\nset ytics 1\nset xlabel 'grid column'\nset ylabel 'grid row'\nunset key\n";
+    << "]\nset xtics 1\nset ytics 1\nset xlabel 'grid column'\nset ylabel 'grid row'\nunset key\n"
+    << "set object 1 rectangle from graph 0,0 to graph 1,1 behind fillcolor rgb '#e0e0e0' fillstyle solid noborder\n"
+    << "set style fill solid 1.0 noborder\n";
   for (const std::string& label : methods) {
     const std::vector<int> demos = episode::database_targets(task, spec.at(label));
     s << "$g << EOD\n";
-    for (int r = 0; r < task.rows; ++r) {
-      for (int c = 0; c < task.columns; ++c) {
-        const auto it = npe[label].find(r * task.columns + c);
-        s << c << " " << r << " " << (it == npe[label].end() ? NAN : it->second) << "\n";
-      }
-      s << "\n";
+    int run = 0;
+    for (const auto& [id, value] : npe[label]) {
+      if (!std::isfinite(value)) continue;
+      s << id % task.columns << " " << id / task.columns << " " << value << "\n";
+      ++run;
     }
     s << "EOD\n$m << EOD\n";
     for (int id : demos) s << id % task.columns - 0.3 << " " << id / task.columns + 0.3 << "\n";  // the cell's corner
-    s << "EOD\nset title " << gp(label + " (max " + cell(largest[label], 3) + ")") << "\nplot $g using 1:2:3 with image, $g using 1:2:(sprintf('%.2f', $3)) with labels font ',8', "
-      << "$m using 1:2 with points pt 7 ps 1.2 lc rgb 'red'\n";
+    const std::string of = run < task.n_targets() ? ", " + std::to_string(run) + " of " + std::to_string(task.n_targets()) + " targets" : "";
+    s << "EOD\nset title " << gp(label + " (max " + cell(largest[label], 3) + of + ")")
+      << "\nplot $g using 1:2:(0.5):(0.5):3 with boxxyerror fillcolor palette, "
+         "$g using 1:2:(sprintf('%.3f', $3)) with labels font ',8', $m using 1:2 with points pt 7 ps 1.2 lc rgb 'red'\n";
   }
   s << "unset multiplot\n";
   return s.str();
@@ -606,7 +658,7 @@ std::string fig11_script(const SuiteSpec& suite, const sim::TaskSpec& task, int 
     s << "set ylabel '" << axes[a] << " [m]'\n" << (a == 2 ? "set xlabel 't [s]'\n" : "")
       << "plot $d index 0 using 1:" << a + 2 << " with lines lw 3 lc rgb 'black' title 'demonstration at the target'";
     for (size_t i = 0; i < plans.size(); ++i) {
-      s << ", $d index " << i + 1 << " using 1:" << a + 2 << " with lines lw 2 lc rgb '" << kColours[i % 8]
+      s << ", $d index " << i + 1 << " using 1:" << a + 2 << " with lines lw 2 lc rgb '" << kColours[i % kNumColours]
         << "' title " << gp(plans[i].first);
     }
     s << "\n";
