@@ -922,7 +922,7 @@ cases:
   kind: output
   setup:
     - "{furrow} run {in}/suite/good_one.yaml --out {out}/r"
-    - "rm {out}/r/.lock && ln -s {scratch}/victim {out}/r/.lock"
+    - "ln -s {scratch}/victim {out}/r/.lock"
   args: run {in}/suite/good_one.yaml --resume --out {out}/r
   expect: ["{out}/r/.lock: is a symbolic link"]
 - name: output_folder_holds_the_users_report

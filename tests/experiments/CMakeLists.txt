@@ -34,3 +34,8 @@ add_dependencies(ground_truth_test furrow)
 # external methods: a researcher's program, REQUEST.json in, PLAN.csv out (docs/methods.md)
 furrow_add_test(external_method_test SOURCES external_method_test.cc LIBS furrow_experiments)
 target_compile_definitions(external_method_test PRIVATE FURROW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+furrow_add_test(html_test SOURCES html_test.cc LIBS furrow_experiments)
+# results/<suite>/index.html in a real browser (Debian's chromium, headless; ./furrow test
+# installs it): a rendered run's page, its filters, its media, a screenshot
+furrow_add_test(report_page_test SOURCES report_page_test.cc LIBS furrow_experiments LABELS browser)
+add_dependencies(report_page_test furrow)

@@ -457,10 +457,12 @@ TEST(CrashSafety, ASecondRunIntoTheSameFolderRefusesThroughTheLock) {
   EXPECT_EQ(check_whole_journal(read_file(out + "/journal.csv"), journal_commas(ref)).size(), static_cast<size_t>(kEpisodes));
   EXPECT_EQ(journal_episodes(read_file(out + "/journal.csv")), kEpisodes) << "the refused runs wrote nothing";
   for (const std::string& f : kFinalFiles) EXPECT_TRUE(same_file(out + "/" + f, ref + "/" + f));
-  // the lock goes with its run
+  // the lock goes with its run, and so does its file
+  EXPECT_FALSE(std::filesystem::exists(out + "/.lock"));
   const auto after = run_furrow("run " + suite + " --resume --out " + out);
   EXPECT_EQ(after.exit_code, 0) << after.output;
   EXPECT_EQ(episodes_run(after.output), 0) << after.output;
+  EXPECT_FALSE(std::filesystem::exists(out + "/.lock"));
 }
 
 }  // namespace

@@ -111,8 +111,8 @@ void add_run_command(CLI::App& app) {
     }
     ro.render_settings.quality = o->quality;
     ro.render_settings.camera = o->camera;
-    // results/<suite> and renders/<suite> side by side; with --out DIR, DIR/renders
-    ro.renders_dir = o->out.empty() ? "renders/" + spec.name : ro.out + "/renders";
+    // inside the results, so that index.html and its renders travel together
+    ro.renders_dir = ro.out + "/renders";
     const suite::RunStats st = suite::run(spec, ro);
     std::printf("ran %d episode(s) of suite %s (%d failed) in %.1f s; results in %s\n", st.ran, spec.name.c_str(),
                 st.failed, st.wall_s, ro.out.c_str());
@@ -123,7 +123,7 @@ void add_run_command(CLI::App& app) {
     }
     if (st.complete) std::printf("report: %s/report.md\n", ro.out.c_str());
     if (st.complete && ro.render != "none") {
-      std::printf("renders (%.0f s): %s/index.md\n", st.render_s, ro.renders_dir.c_str());
+      std::printf("renders (%.0f s): %s/index.md; open %s/index.html\n", st.render_s, ro.renders_dir.c_str(), ro.out.c_str());
     } else if (st.complete) {
       std::string seeds;
       for (const std::string& seed : o->seeds) seeds += " --seed " + seed;

@@ -54,7 +54,7 @@ render::RenderedEpisode render_results_row(const std::string& results_dir, long 
   }
   const sim::Demonstration truth = demos.at(static_cast<std::size_t>(row.target_id));
   episode::EpisodeRunner runner(task, chain, std::move(demos), model);
-  const std::string root = renders_dir.empty() ? (fs::path("renders") / s.name).string() : renders_dir;
+  const std::string root = renders_dir.empty() ? (fs::path(results_dir) / "renders").string() : renders_dir;
   render::RenderedEpisode r = render::render_episode(runner, task, model, spec, row.target_id, truth, "",
                                      render::episode_dir(root, task.name, spec, row.target_id, row.demo_seed), settings);
   r.session = row.session;

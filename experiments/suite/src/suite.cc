@@ -4,6 +4,7 @@
 #include <mujoco/mujoco.h>
 #include <sys/file.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/utsname.h>
 #include <unistd.h>
 
@@ -137,7 +138,7 @@ journal::RowCheck row_check(const std::vector<Episode>& episodes, long first, lo
 /// files furrow writes there, plots/ and its PNGs.
 void refuse_linked_outputs(const std::string& out) {
   for (const char* f : {"journal.csv", "timings.csv", "manifest.json", "suite.yaml", "episodes.csv", "summary.json",
-                        "report.md", "plots", "renders", ".lock"}) {
+                        "report.md", "index.html", "plots", "renders", ".lock"}) {
     io::refuse_symlink(out + "/" + f);
   }
   std::error_code ec;
@@ -437,18 +438,29 @@ class SignalHandlers {
   void (*term_)(int);
 };
 
-/// DIR/.lock, held (flock) while a run or a merge writes into DIR: a second one refuses.
+/// DIR/.lock, held (flock) while a run or a merge writes into DIR: a second one refuses. The
+/// file is removed when the lock is given up, so a finished folder holds only results.
 class OutputLock {
  public:
   explicit OutputLock(const std::string& dir) : path_(dir + "/.lock") {
-    fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
-    if (fd_ < 0) throw Error(path_ + ": cannot create the lock file (" + std::strerror(errno) + ")");
-    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-      char pid[32] = {0};
-      const ssize_t n = ::pread(fd_, pid, sizeof(pid) - 1, 0);
-      ::close(fd_);
-      throw Error(dir + ": locked by another furrow run (pid " + (n > 0 ? std::string(pid, size_t(n)) : "unknown") +
-                  ", lock file " + path_ + "); wait for it, or use another --out");
+    // a lock file removed by its holder between our open and our flock is no lock: open again
+    for (int attempt = 0; fd_ < 0; ++attempt) {
+      fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
+      if (fd_ < 0) throw Error(path_ + ": cannot create the lock file (" + std::strerror(errno) + ")");
+      if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+        char pid[32] = {0};
+        const ssize_t n = ::pread(fd_, pid, sizeof(pid) - 1, 0);
+        ::close(fd_);
+        throw Error(dir + ": locked by another furrow run (pid " + (n > 0 ? std::string(pid, size_t(n)) : "unknown") +
+                    ", lock file " + path_ + "); wait for it, or use another --out");
+      }
+      struct stat held {}, named {};
+      if (::fstat(fd_, &held) != 0 || ::stat(path_.c_str(), &named) != 0 || held.st_ino != named.st_ino ||
+          held.st_dev != named.st_dev) {
+        ::close(fd_);
+        fd_ = -1;
+        if (attempt == 10) throw Error(path_ + ": the lock file keeps changing; is another furrow run starting?");
+      }
     }
     const std::string pid = std::to_string(::getpid());
     if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, pid.data(), pid.size(), 0) < 0) {
@@ -456,6 +468,7 @@ class OutputLock {
     }
   }
   ~OutputLock() {
+    ::unlink(path_.c_str());  // while held: whoever opens the old file next sees it is gone
     ::flock(fd_, LOCK_UN);
     ::close(fd_);
   }
@@ -467,20 +480,28 @@ class OutputLock {
   int fd_ = -1;
 };
 
-/// Writes a journal's results (episodes.csv, summary.json, report.md, plots/) into `out`;
-/// report.md links to renders_dir's index.md unless it is "".
+/// report.md and index.html of `results` (whose plots are written) in `out`, linking what is
+/// rendered under out/renders (its index.md only when there is one).
+void write_pages(const SuiteSpec& suite, const detail::Results& results, const std::string& out) {
+  const std::string renders_dir = out + "/renders";
+  const std::string index = io::path_exists(renders_dir + "/index.md") ? "renders/index.md" : "";
+  const std::string md = detail::report_markdown(suite, results.summary, results.plots, index);
+  io::write_file_atomically(out + "/report.md", md);
+  io::write_file_atomically(out + "/index.html", detail::report_html(suite, results.rows, md, out, renders_dir));
+}
+
+/// Writes a journal's results (episodes.csv, summary.json, plots/, report.md, index.html) into
+/// `out`.
 detail::Results write_results(const SuiteSpec& suite, const std::map<long, std::string>& journal,
-                              const std::string& out, const std::string& renders_dir) {
+                              const std::string& out) {
   detail::Results results = detail::summarize(suite, journal);
   results.summary["eq7"] = detail::amplification(suite);
   std::string csv = episode::csv_header() + "\n";
   for (const detail::Row& r : results.rows) csv += episode::format_row(r) + "\n";
   io::write_file_atomically(out + "/episodes.csv", csv);
   io::write_file_atomically(out + "/summary.json", results.summary.dump(2) + "\n");
-  const std::vector<std::string> plots = detail::write_plots(suite, results, out);
-  const std::string renders =
-      renders_dir.empty() ? "" : std::filesystem::relative(renders_dir + "/index.md", out).string();
-  io::write_file_atomically(out + "/report.md", detail::report_markdown(suite, results.summary, plots, renders));
+  results.plots = detail::write_plots(suite, results, out);
+  write_pages(suite, results, out);
   return results;
 }
 
@@ -812,13 +833,14 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
   std::string gl = "none: this run renders nothing";
   if (stats.complete) {
     const bool rendering = o.render != "none" && !stats.interrupted;
-    const detail::Results results = write_results(suite, done, o.out, rendering ? o.renders_dir : "");
+    const detail::Results results = write_results(suite, done, o.out);
     stats.wall_s = std::chrono::duration<double>(Clock::now() - started).count();
     if (rendering) {  // Ctrl-C here stops the renders; the results are written
       const Clock::time_point t0 = Clock::now();
       const std::string used = render_selected(suite, results.rows, o, jobs);
       stats.render_s = std::chrono::duration<double>(Clock::now() - t0).count();
       if (!used.empty()) gl = used;
+      write_pages(suite, results, o.out);  // now with the renders
     }
   } else {
     stats.wall_s = std::chrono::duration<double>(Clock::now() - started).count();
@@ -901,7 +923,7 @@ void merge(const SuiteSpec& suite, const std::vector<std::string>& dirs, const s
                       {"fingerprint_parts", headers.front().parts}, {"merged_from", dirs},
                       {"complete", true},         {"git_revision", git_revision()}};
   io::write_file_atomically(io::path_under(out, "manifest.json"), m.dump(2) + "\n");
-  write_results(suite, all, out, "");
+  write_results(suite, all, out);
 }
 
 void report(const std::string& dir) {
@@ -926,7 +948,7 @@ void report(const std::string& dir) {
   }
   refuse_linked_outputs(dir);
   const OutputLock output_lock(dir);
-  write_results(suite, journal->rows, dir, "");
+  write_results(suite, journal->rows, dir);
 }
 
 }  // namespace furrow::suite

@@ -25,6 +25,7 @@ std::string label_of(const Row& r);
 struct Results {
   std::vector<Row> rows;
   nlohmann::json summary;
+  std::vector<std::string> plots;  ///< the plots written (write_plots), relative to the results folder
 };
 Results summarize(const SuiteSpec& suite, const std::map<long, std::string>& journal);
 
@@ -36,6 +37,12 @@ nlohmann::json amplification(const SuiteSpec& suite);
 /// and the renders' index (a path relative to the report; "" if none).
 std::string report_markdown(const SuiteSpec& suite, const nlohmann::json& summary,
                             const std::vector<std::string>& plots, const std::string& renders_index);
+
+/// results/<suite>/index.html: report.md (`report_md`) as HTML and every row in a table that
+/// filters, with the episodes rendered under `renders_dir` ("" for none) viewable. `out` is the
+/// folder the page is written into; a render folder outside it is not linked.
+std::string report_html(const SuiteSpec& suite, const std::vector<Row>& rows, const std::string& report_md,
+                        const std::string& out, const std::string& renders_dir);
 
 /// The paper's Figs. 8-11 for these results, drawn with gnuplot into out/plots/. Returns the
 /// files written (relative to `out`). A plot gnuplot cannot draw is a warning, not an error.

@@ -29,13 +29,16 @@
 ///   summary.json   per session, task and method: SR, paper SR, NPE, HLI and the grasp errors
 ///                  (mean, SD), DBT; M_i per task; session 2's pairwise Wilcoxon tests
 ///   report.md      the paper's figures beside furrow's; plots/*.png, the paper's Figs. 8-11
+///   index.html     report.md as a page, and every episode in a table that filters by task,
+///                  method, seed, outcome and reason, with each rendered one's contact sheet,
+///                  frames and video (report_html.cc; static, it works opened from disk)
 ///   manifest.json  suite, fingerprint, seeds, git revision, versions, GL renderer, machine, wall
 ///                  and render time, episodes per second, peak memory; written first, so that
 ///                  the folder is furrow's (a non-empty --out without it is refused)
 /// With a render policy other than none, the selected episodes of a whole run are rendered
-/// afterwards into renders_dir (frames, contact sheets, index.md; episode_renderer.h), and
-/// report.md links to its index.
-/// episodes.csv, summary.json, report.md and plots/ are written when the journal holds every
+/// afterwards into renders_dir, out/renders (frames, contact sheets, videos, index.md;
+/// episode_renderer.h), and report.md and index.html are written again to link them.
+/// episodes.csv, summary.json, report.md, index.html and plots/ are written when the journal holds every
 /// episode (a whole run, `furrow merge` of all shards, or `furrow report`).
 
 #include <cstdint>
@@ -167,7 +170,8 @@ void report(const std::string& dir);
 /// `furrow render --results DIR --episode ID`: episode ID is the 0-based row of DIR/episodes.csv
 /// (the first row after the header is 0). Reads DIR/suite.yaml, records the demonstrations
 /// with the row's seed and runs the row's episode again with frames. Session 3 rows are not
-/// supported yet (furrow::Error). renders_dir "" is renders/<suite name>.
+/// supported yet (furrow::Error). renders_dir "" is results_dir/renders (where
+/// `furrow run` renders and index.html looks: `furrow report` then adds the episode there).
 render::RenderedEpisode render_results_row(const std::string& results_dir, long episode_id,
                                            const std::string& renders_dir, const render::RenderSettings& settings);
 
