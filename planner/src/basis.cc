@@ -15,23 +15,30 @@ double alpha_x_for(double x_end) {
   return -std::log(x_end);
 }
 
-Basis Basis::equally_spaced_in_time(int n_basis, double alpha_x) {
+Basis Basis::equally_spaced_in_time(int n_basis, double alpha_x, double crossing) {
+  Basis basis;
+  basis.set_equally_spaced_in_time(n_basis, alpha_x, crossing);
+  return basis;
+}
+
+void Basis::set_equally_spaced_in_time(int n_basis, double alpha_x, double crossing) {
   if (n_basis < 2) {
     throw Error("number of kernels " + std::to_string(n_basis) + " must be >= 2");
   }
-  Basis basis;
-  basis.centers.resize(n_basis);
-  basis.widths.resize(n_basis);
-  for (int i = 0; i < n_basis; ++i) {
-    basis.centers(i) = std::exp(-alpha_x * i / static_cast<double>(n_basis - 1));
+  if (!(crossing > 0.0 && crossing < 1.0)) {
+    throw Error("kernel crossing height " + std::to_string(crossing) + " must lie in (0, 1)");
   }
-  // half-height crossing: exp(-(d/2)^2 / (2 sigma^2)) = 1/2
-  const double half_height = 2.0 * std::sqrt(2.0 * std::log(2.0));
+  centers.resize(n_basis);
+  widths.resize(n_basis);
+  for (int i = 0; i < n_basis; ++i) {
+    centers(i) = std::exp(-alpha_x * i / static_cast<double>(n_basis - 1));
+  }
+  // neighbours cross at `crossing`: exp(-(d/2)^2 / (2 sigma^2)) = crossing
+  const double spacing_per_width = 2.0 * std::sqrt(2.0 * std::log(1.0 / crossing));
   for (int i = 0; i < n_basis; ++i) {
     const int j = (i + 1 < n_basis) ? i : i - 1;
-    basis.widths(i) = std::abs(basis.centers(j + 1) - basis.centers(j)) / half_height;
+    widths(i) = std::abs(centers(j + 1) - centers(j)) / spacing_per_width;
   }
-  return basis;
 }
 
 double Basis::value(int i, double x) const {

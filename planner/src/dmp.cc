@@ -13,12 +13,11 @@ namespace {
 constexpr int kMinSamples = 10;
 
 /// First and second derivatives of uniformly sampled y, second-order accurate everywhere
-/// (central differences inside, one-sided three/four-point stencils at the ends).
-void derivatives(const Eigen::Ref<const Eigen::VectorXd>& y, double dt, Eigen::VectorXd& yd,
-                 Eigen::VectorXd& ydd) {
+/// (central differences inside, one-sided three/four-point stencils at the ends). yd and ydd
+/// have y's size.
+void derivatives(const Eigen::Ref<const Eigen::VectorXd>& y, double dt, Eigen::Ref<Eigen::VectorXd> yd,
+                 Eigen::Ref<Eigen::VectorXd> ydd) {
   const Eigen::Index n = y.size();
-  yd.resize(n);
-  ydd.resize(n);
   for (Eigen::Index k = 1; k + 1 < n; ++k) {
     yd(k) = (y(k + 1) - y(k - 1)) / (2.0 * dt);
     ydd(k) = (y(k + 1) - 2.0 * y(k) + y(k - 1)) / (dt * dt);
@@ -29,14 +28,162 @@ void derivatives(const Eigen::Ref<const Eigen::VectorXd>& y, double dt, Eigen::V
   ydd(n - 1) = (2.0 * y(n - 1) - 5.0 * y(n - 2) + 4.0 * y(n - 3) - y(n - 4)) / (dt * dt);
 }
 
+using MatrixMap = Eigen::Map<Eigen::MatrixXd>;
+
+/// Scratch of fit(): buffers that only grow, viewed as matrices of the current size, so that a
+/// fit no larger than an earlier one on the same thread allocates nothing. Every product is a
+/// hand-written loop over the active kernels: Eigen's matrix-matrix products allocate their
+/// blocking buffers on the heap.
+struct FitWorkspace {
+  Eigen::VectorXd x, psi, phi, f, f_o, yd, ydd, omega, numerator, denominator, gram, rhs;
+  Eigen::VectorXi first, last;  // active kernels of each sample: first..last (inclusive)
+  std::vector<Eigen::Quaterniond> q;
+  std::vector<Eigen::Vector3d> e_o;
+  int n_basis = 0, n_samples = 0;
+  bool factored = false;  // gram holds the Cholesky factor of this fit's normal matrix
+
+  static MatrixMap view(Eigen::VectorXd& buffer, Eigen::Index rows, Eigen::Index cols) {
+    if (buffer.size() < rows * cols) buffer.resize(rows * cols);
+    return MatrixMap(buffer.data(), rows, cols);
+  }
+  static void reserve(Eigen::VectorXi& buffer, Eigen::Index n) {
+    if (buffer.size() < n) buffer.resize(n);
+  }
+
+  /// Phases x (already in this->x) to raw activations psi (n_basis x n_samples), 0 where the
+  /// exponent passes kNegligibleExponent, and each sample's contiguous active range (the
+  /// centres and x are both monotone, and the widths grow with the centres).
+  void activate(const Basis& basis, int samples) {
+    n_basis = basis.size();
+    n_samples = samples;
+    factored = false;
+    MatrixMap a = view(psi, n_basis, n_samples);
+    reserve(first, n_samples);
+    reserve(last, n_samples);
+    for (int k = 0; k < n_samples; ++k) {
+      int lo = n_basis, hi = -1;
+      for (int i = 0; i < n_basis; ++i) {
+        const double d = x(k) - basis.centers(i);
+        const double e = d * d / (2.0 * basis.widths(i) * basis.widths(i));
+        if (e <= kNegligibleExponent) {
+          a(i, k) = std::exp(-e);
+          lo = std::min(lo, i);
+          hi = i;
+        } else {
+          a(i, k) = 0.0;
+        }
+      }
+      first(k) = lo;
+      last(k) = hi;
+    }
+  }
+};
+
+FitWorkspace& workspace() {
+  thread_local FitWorkspace ws;
+  return ws;
+}
+
 /// Per-kernel locally weighted regression, Eq. (6), with epsilon = x for every DoF:
-/// w_i = sum_t Psi_i x f_t / sum_t Psi_i x^2. Returns (n_dofs x n_basis).
-Eigen::MatrixXd lwr(const Eigen::MatrixXd& psi, const Eigen::VectorXd& x,
-                    const Eigen::MatrixXd& f_target) {
-  // psi: (n_basis x n_samples); f_target: (n_samples x n_dofs)
-  const Eigen::VectorXd denominator = psi * x.cwiseAbs2();
-  const Eigen::MatrixXd numerator = psi * (x.asDiagonal() * f_target);
-  return (numerator.array().colwise() / denominator.array()).transpose();
+/// w_i = sum_t Psi_i x f_t / sum_t Psi_i x^2, into `weights` (n_dofs x n_basis).
+void lwr(FitWorkspace& ws, const MatrixMap& f_target, Eigen::Ref<Eigen::MatrixXd> weights) {
+  const int nb = ws.n_basis, n_dofs = static_cast<int>(f_target.cols());
+  const MatrixMap psi = FitWorkspace::view(ws.psi, nb, ws.n_samples);
+  MatrixMap numerator = FitWorkspace::view(ws.numerator, nb, n_dofs);
+  MatrixMap denominator = FitWorkspace::view(ws.denominator, nb, 1);
+  numerator.setZero();
+  denominator.setZero();
+  for (int k = 0; k < ws.n_samples; ++k) {
+    const int lo = ws.first(k), len = ws.last(k) - lo + 1;
+    if (len <= 0) continue;
+    const double xk = ws.x(k);
+    denominator.col(0).segment(lo, len) += (xk * xk) * psi.col(k).segment(lo, len);
+    for (int d = 0; d < n_dofs; ++d) {
+      numerator.col(d).segment(lo, len) += (xk * f_target(k, d)) * psi.col(k).segment(lo, len);
+    }
+  }
+  for (int d = 0; d < n_dofs; ++d) {
+    weights.row(d) = (numerator.col(d).array() / denominator.col(0).array()).matrix().transpose();
+  }
+}
+
+/// Phi (n_basis x n_samples, transposed) and the Cholesky factor L of Phi^T Phi + lambda I
+/// (lower triangle of ws.gram), lambda = ridge * trace / n_basis. Once per fit: every DoF and
+/// the orientation share it.
+void factor_normal_matrix(FitWorkspace& ws, double ridge) {
+  const int nb = ws.n_basis;
+  const MatrixMap psi = FitWorkspace::view(ws.psi, nb, ws.n_samples);
+  MatrixMap phi = FitWorkspace::view(ws.phi, nb, ws.n_samples);
+  MatrixMap gram = FitWorkspace::view(ws.gram, nb, nb);
+  gram.setZero();
+  for (int k = 0; k < ws.n_samples; ++k) {
+    const int lo = ws.first(k), hi = ws.last(k);
+    if (hi < lo) continue;
+    const double scale = ws.x(k) / psi.col(k).segment(lo, hi - lo + 1).sum();
+    for (int i = lo; i <= hi; ++i) phi(i, k) = psi(i, k) * scale;
+    // rank-one update of the lower triangle
+    for (int j = lo; j <= hi; ++j) {
+      gram.col(j).segment(j, hi - j + 1) += phi(j, k) * phi.col(k).segment(j, hi - j + 1);
+    }
+  }
+  const double lambda = ridge * gram.diagonal().sum() / nb;
+  gram.diagonal().array() += lambda;
+  // in-place Cholesky, lower triangle, column by column
+  for (int j = 0; j < nb; ++j) {
+    double pivot = gram(j, j);
+    for (int m = 0; m < j; ++m) pivot -= gram(j, m) * gram(j, m);
+    if (!(pivot > 0.0)) {
+      throw Error("least-squares fit: the normal matrix Phi^T Phi + lambda I is not positive definite "
+                  "at kernel " + std::to_string(j) + " (lambda " + format_sig(lambda, 3) + ")");
+    }
+    const double l = std::sqrt(pivot);
+    gram(j, j) = l;
+    for (int i = j + 1; i < nb; ++i) {
+      double v = gram(i, j);
+      for (int m = 0; m < j; ++m) v -= gram(i, m) * gram(j, m);
+      gram(i, j) = v / l;
+    }
+  }
+  ws.factored = true;
+}
+
+/// Global ridge least squares (see dmp.h) into `weights` (n_dofs x n_basis).
+void least_squares(FitWorkspace& ws, const MatrixMap& f_target, double ridge,
+                   Eigen::Ref<Eigen::MatrixXd> weights) {
+  const int nb = ws.n_basis, n_dofs = static_cast<int>(f_target.cols());
+  if (!ws.factored) factor_normal_matrix(ws, ridge);
+  const MatrixMap phi = FitWorkspace::view(ws.phi, nb, ws.n_samples);
+  const MatrixMap chol = FitWorkspace::view(ws.gram, nb, nb);
+  MatrixMap rhs = FitWorkspace::view(ws.rhs, nb, n_dofs);
+  rhs.setZero();
+  for (int k = 0; k < ws.n_samples; ++k) {
+    const int lo = ws.first(k), len = ws.last(k) - lo + 1;
+    if (len <= 0) continue;
+    for (int d = 0; d < n_dofs; ++d) rhs.col(d).segment(lo, len) += f_target(k, d) * phi.col(k).segment(lo, len);
+  }
+  for (int d = 0; d < n_dofs; ++d) {
+    auto b = rhs.col(d);
+    for (int i = 0; i < nb; ++i) {  // L c = b
+      double v = b(i);
+      for (int m = 0; m < i; ++m) v -= chol(i, m) * b(m);
+      b(i) = v / chol(i, i);
+    }
+    for (int i = nb - 1; i >= 0; --i) {  // L^T w = c
+      double v = b(i);
+      for (int m = i + 1; m < nb; ++m) v -= chol(m, i) * b(m);
+      b(i) = v / chol(i, i);
+    }
+    weights.row(d) = b.transpose();
+  }
+}
+
+void solve_weights(FitMethod method, FitWorkspace& ws, const MatrixMap& f_target, double ridge,
+                   Eigen::Ref<Eigen::MatrixXd> weights) {
+  if (method == FitMethod::kLeastSquares) {
+    least_squares(ws, f_target, ridge, weights);
+  } else {
+    lwr(ws, f_target, weights);
+  }
 }
 
 /// Position input u at phase x for forcing value F (see dmp.h).
@@ -81,6 +228,21 @@ Formulation parse_formulation(const std::string& name) {
     if (name == to_string(f)) return f;
   }
   throw Error("formulation: expected ijspeert, relative or pastor2009, got '" + name + "'");
+}
+
+const char* to_string(FitMethod method) {
+  switch (method) {
+    case FitMethod::kLwr: return "lwr";
+    case FitMethod::kLeastSquares: return "ls";
+  }
+  return "?";
+}
+
+FitMethod parse_fit_method(const std::string& name) {
+  for (FitMethod m : {FitMethod::kLwr, FitMethod::kLeastSquares}) {
+    if (name == to_string(m)) return m;
+  }
+  throw Error("fit: expected lwr or ls, got '" + name + "'");
 }
 
 std::vector<std::string> DmpParams::column_names() const {
@@ -175,6 +337,12 @@ void DmpParams::validate() const {
 }
 
 DmpParams fit(const Trajectory& demo, const DmpConfig& config) {
+  DmpParams p;
+  fit(demo, config, p);
+  return p;
+}
+
+void fit(const Trajectory& demo, const DmpConfig& config, DmpParams& p) {
   const int n_samples = demo.n_samples();
   if (n_samples < kMinSamples) {
     throw Error("demo: expected at least " + std::to_string(kMinSamples) + " samples, got " +
@@ -182,37 +350,39 @@ DmpParams fit(const Trajectory& demo, const DmpConfig& config) {
   }
   if (!demo.values.allFinite()) throw Error("demo: contains a non-finite value");
 
-  DmpParams p;
   p.formulation = config.formulation;
   p.alpha_y = config.alpha_y;
   p.beta_y = config.beta_y;
   p.alpha_x = alpha_x_for(config.x_end);
   p.tau = demo.duration();
-  p.basis = Basis::equally_spaced_in_time(config.n_basis, p.alpha_x);
+  p.basis.set_equally_spaced_in_time(
+      config.n_basis, p.alpha_x, config.fit == FitMethod::kLeastSquares ? kLeastSquaresCrossing : kHalfHeight);
   p.dt = demo.dt();
   const double dt = p.dt;
   const double tau = p.tau;
 
-  // phase and raw kernel activations at every sample
-  Eigen::VectorXd x(n_samples);
-  for (int k = 0; k < n_samples; ++k) x(k) = std::exp(-p.alpha_x * (demo.t(k) - demo.t(0)) / tau);
-  Eigen::MatrixXd psi(p.basis.size(), n_samples);
-  for (int k = 0; k < n_samples; ++k) {
-    for (int i = 0; i < p.basis.size(); ++i) psi(i, k) = p.basis.value(i, x(k));
-  }
+  // phase and kernel activations at every sample
+  FitWorkspace& ws = workspace();
+  if (ws.x.size() < n_samples) ws.x.resize(n_samples);
+  for (int k = 0; k < n_samples; ++k) ws.x(k) = std::exp(-p.alpha_x * (demo.t(k) - demo.t(0)) / tau);
+  ws.activate(p.basis, n_samples);
+  const auto x = ws.x.head(n_samples);
 
   // position DoFs: forcing-term targets, Eq. (5)
-  const std::vector<int> columns = demo.position_columns();
-  const int n = static_cast<int>(columns.size());
+  p.orientation_column = demo.orientation_column();
+  const int oc = p.orientation_column;
+  const int n = demo.n_columns() - (oc >= 0 ? 4 : 0);
   p.dof_names.resize(n);
   p.y0.resize(n);
   p.g.resize(n);
-  Eigen::MatrixXd f_target(n_samples, n);
-  Eigen::VectorXd yd, ydd;
+  MatrixMap f_target = FitWorkspace::view(ws.f, n_samples, n);
+  auto yd = FitWorkspace::view(ws.yd, n_samples, 1).col(0);
+  auto ydd = FitWorkspace::view(ws.ydd, n_samples, 1).col(0);
   const double k_spring = p.alpha_y * p.beta_y;
   for (int d = 0; d < n; ++d) {
-    const auto y = demo.values.col(columns[d]);
-    p.dof_names[d] = demo.names[columns[d]];
+    const int column = (oc >= 0 && d >= oc) ? d + 4 : d;
+    const auto y = demo.values.col(column);
+    p.dof_names[d] = demo.names[column];
     p.y0(d) = y(0);
     p.g(d) = y(n_samples - 1);
     derivatives(y, dt, yd, ydd);
@@ -233,51 +403,71 @@ DmpParams fit(const Trajectory& demo, const DmpConfig& config) {
                                p.dof_names[d]);
     }
   }
-  p.weights = lwr(psi, x, f_target);
+  p.weights.resize(n, p.basis.size());
+  solve_weights(config.fit, ws, f_target, kRidge, p.weights);
   if (p.formulation == Formulation::kIjspeert) {
     // epsilon = x (g - y0): same regression, divided by the demo amplitude
     for (int d = 0; d < n; ++d) p.weights.row(d) /= (p.g(d) - p.y0(d));
   }
 
   // orientation DoFs (Ude 2014)
-  p.orientation_column = demo.orientation_column();
-  if (p.has_orientation()) {
-    std::vector<Eigen::Quaterniond> q(n_samples);
-    for (int k = 0; k < n_samples; ++k) {
-      const auto row = demo.values.row(k);
-      const int c = p.orientation_column;
-      q[k] = Eigen::Quaterniond(row(c), row(c + 1), row(c + 2), row(c + 3));
-      if (q[k].norm() < 1e-9) {
-        throw Error("demo: quaternion at sample " + std::to_string(k) + " has zero norm");
-      }
-      q[k].normalize();
-      if (k > 0 && q[k].dot(q[k - 1]) < 0.0) q[k].coeffs() *= -1.0;  // keep one hemisphere
-    }
-    p.q0 = q.front();
-    p.qg = q.back();
-    Eigen::MatrixXd omega(n_samples, 3);
-    for (int k = 0; k < n_samples; ++k) {
-      const int a = std::max(k - 1, 0), b = std::min(k + 1, n_samples - 1);
-      omega.row(k) = quat::rotation_between(q[a], q[b]).transpose() / ((b - a) * dt);
-    }
-    // orientation error, unwrapped from the goal (where it is 0) backwards
-    std::vector<Eigen::Vector3d> e_o(n_samples);
-    e_o[n_samples - 1] = quat::rotation_between(q[n_samples - 1], p.qg);
-    for (int k = n_samples - 2; k >= 0; --k) {
-      e_o[k] = quat::nearest_branch(quat::rotation_between(q[k], p.qg), e_o[k + 1]);
-    }
-    p.orientation_e0 = e_o.front();
-    Eigen::MatrixXd f_o(n_samples, 3);
-    for (int k = 0; k < n_samples; ++k) {
-      const int a = std::max(k - 1, 0), b = std::min(k + 1, n_samples - 1);
-      const Eigen::Vector3d omega_d = (omega.row(b) - omega.row(a)).transpose() / ((b - a) * dt);
-      const Eigen::Vector3d spring =
-          p.alpha_y * (p.beta_y * e_o[k] - tau * omega.row(k).transpose());
-      f_o.row(k) = (tau * tau * omega_d - spring).transpose();
-    }
-    p.orientation_weights = lwr(psi, x, f_o);
+  if (!p.has_orientation()) {
+    p.q0 = p.qg = Eigen::Quaterniond::Identity();
+    p.orientation_weights.resize(0, 0);
+    p.orientation_e0.setZero();
+    return;
   }
-  return p;
+  std::vector<Eigen::Quaterniond>& q = ws.q;
+  q.resize(static_cast<size_t>(n_samples));
+  for (int k = 0; k < n_samples; ++k) {
+    const auto row = demo.values.row(k);
+    q[k] = Eigen::Quaterniond(row(oc), row(oc + 1), row(oc + 2), row(oc + 3));
+    if (q[k].norm() < 1e-9) {
+      throw Error("demo: quaternion at sample " + std::to_string(k) + " has zero norm");
+    }
+    q[k].normalize();
+    if (k > 0 && q[k].dot(q[k - 1]) < 0.0) q[k].coeffs() *= -1.0;  // keep one hemisphere
+  }
+  p.q0 = q.front();
+  p.qg = q[n_samples - 1];
+  MatrixMap omega = FitWorkspace::view(ws.omega, n_samples, 3);
+  for (int k = 0; k < n_samples; ++k) {
+    const int a = std::max(k - 1, 0), b = std::min(k + 1, n_samples - 1);
+    omega.row(k) = quat::rotation_between(q[a], q[b]).transpose() / ((b - a) * dt);
+  }
+  // orientation error, unwrapped from the goal (where it is 0) backwards
+  std::vector<Eigen::Vector3d>& e_o = ws.e_o;
+  e_o.resize(static_cast<size_t>(n_samples));
+  e_o[n_samples - 1] = quat::rotation_between(q[n_samples - 1], p.qg);
+  for (int k = n_samples - 2; k >= 0; --k) {
+    e_o[k] = quat::nearest_branch(quat::rotation_between(q[k], p.qg), e_o[k + 1]);
+  }
+  p.orientation_e0 = e_o.front();
+  MatrixMap f_o = FitWorkspace::view(ws.f_o, n_samples, 3);
+  for (int k = 0; k < n_samples; ++k) {
+    const int a = std::max(k - 1, 0), b = std::min(k + 1, n_samples - 1);
+    const Eigen::Vector3d omega_d = (omega.row(b) - omega.row(a)).transpose() / ((b - a) * dt);
+    const Eigen::Vector3d spring = p.alpha_y * (p.beta_y * e_o[k] - tau * omega.row(k).transpose());
+    f_o.row(k) = (tau * tau * omega_d - spring).transpose();
+  }
+  p.orientation_weights.resize(3, p.basis.size());
+  solve_weights(config.fit, ws, f_o, kRidge, p.orientation_weights);
+}
+
+Eigen::MatrixXd forcing_weights(const Basis& basis, const Eigen::VectorXd& x,
+                                const Eigen::MatrixXd& f_target, FitMethod method, double ridge) {
+  if (f_target.rows() != x.size()) {
+    throw Error("forcing_weights: " + std::to_string(f_target.rows()) + " targets for " +
+                std::to_string(x.size()) + " phases");
+  }
+  FitWorkspace ws;
+  ws.x = x;
+  ws.activate(basis, static_cast<int>(x.size()));
+  Eigen::MatrixXd f = f_target;
+  const MatrixMap targets(f.data(), f.rows(), f.cols());
+  Eigen::MatrixXd weights(f.cols(), basis.size());
+  solve_weights(method, ws, targets, ridge, weights);
+  return weights;
 }
 
 DmpState::DmpState(const DmpParams& params, double step) : dt(step) {

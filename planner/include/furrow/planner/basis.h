@@ -8,13 +8,17 @@
 ///
 /// Kernels, Eq. (3): Psi_i(x) = exp(-(x - c_i)^2 / (2 sigma_i^2)), i = 0..N-1.
 /// Centres are equally spaced in *time* over [0, tau]: c_i = exp(-alpha_x * i / (N - 1)).
-/// Widths come from the spacing: neighbouring kernels cross at half their height,
-///   sigma_i = |c_{i+1} - c_i| / (2 sqrt(2 ln 2)),
-/// the last kernel reusing the previous spacing.
+/// Widths come from the spacing: neighbouring kernels cross at height h of their peak,
+///   sigma_i = |c_{i+1} - c_i| / (2 sqrt(2 ln(1/h))),
+/// the last kernel reusing the previous spacing. h = 1/2 (kHalfHeight) by default; the global
+/// least-squares fit uses wider kernels (dmp::kLeastSquaresCrossing).
 
 #include <Eigen/Core>
 
 namespace furrow::dmp {
+
+/// Neighbouring kernels cross at half their height (the default crossing) [-].
+inline constexpr double kHalfHeight = 0.5;
 
 /// Phase decay rate for a phase that falls to `x_end` at t = tau [-].
 double alpha_x_for(double x_end);
@@ -24,8 +28,11 @@ struct Basis {
   Eigen::VectorXd centers;  ///< kernel centres c_i in phase (n_basis) [-]
   Eigen::VectorXd widths;   ///< kernel widths sigma_i in phase (n_basis) [-]
 
-  /// N kernels equally spaced in time for phase rate alpha_x. Throws furrow::Error if n < 2.
-  static Basis equally_spaced_in_time(int n_basis, double alpha_x);
+  /// N kernels equally spaced in time for phase rate alpha_x, neighbours crossing at height
+  /// `crossing` in (0, 1). Throws furrow::Error if n < 2 or the crossing is out of range.
+  static Basis equally_spaced_in_time(int n_basis, double alpha_x, double crossing = kHalfHeight);
+  /// The same, in place: allocates nothing when the basis already has n_basis kernels.
+  void set_equally_spaced_in_time(int n_basis, double alpha_x, double crossing = kHalfHeight);
 
   int size() const { return static_cast<int>(centers.size()); }
 

@@ -18,8 +18,15 @@
 ///                 tau vd = K (g - y) - D v - K (g - y0) x + K F(x) x, K = alpha_y beta_y,
 ///                 D = alpha_y; u = K x (F(x) - (g - y0)); fit with epsilon = x on
 ///                 f_t = (tau^2 ydd + D tau yd) / K - (g - y) + (g - y0) x.
-/// Weights come from locally weighted regression, Eq. (6): w_i = sum_t Psi_i eps f_t /
-/// sum_t Psi_i eps^2 over the demo samples.
+/// Weights (FitMethod) come either from per-kernel locally weighted regression, Eq. (6):
+/// w_i = sum_t Psi_i eps f_t / sum_t Psi_i eps^2 over the demo samples (kLwr), or from one global
+/// ridge least-squares problem over all kernels at once (kLeastSquares, as dmpbbo does):
+///   min_w sum_t (f_t - eps_t F(x_t))^2 + lambda |w|^2,  i.e.  (Phi^T Phi + lambda I) w = Phi^T f,
+/// Phi(t, i) = x_t Psi_i(x_t) / sum_j Psi_j(x_t), with lambda = kRidge * trace(Phi^T Phi) / N,
+/// on kernels that cross at kLeastSquaresCrossing instead of half height (basis.h).
+/// Both use the same targets f_t; kIjspeert divides the weights by (g - y0) afterwards. The
+/// K x K factorisation (a Cholesky LL^T) is shared by every DoF, orientation included.
+/// Activations below exp(-kNegligibleExponent) count as 0 in both (far below rounding).
 ///
 /// Orientation (Ude et al. 2014, Eqs. 16-17): tau * etad = alpha_y (beta_y e_o - eta) + F_o(x) x,
 /// tau * qd = 1/2 eta * q, with eta = tau * omega (world frame) and e_o = 2 log(qg * conj(q)).
@@ -58,6 +65,30 @@ const char* to_string(Formulation formulation);
 /// Inverse of to_string; throws furrow::Error naming the bad value and the valid ones.
 Formulation parse_formulation(const std::string& name);
 
+/// How fit() solves for the forcing-term weights (see the file comment).
+enum class FitMethod { kLwr, kLeastSquares };
+
+/// "lwr" or "ls".
+const char* to_string(FitMethod method);
+/// Inverse of to_string; throws furrow::Error naming the bad value and the valid ones.
+FitMethod parse_fit_method(const std::string& name);
+
+/// Ridge of the least-squares fit, relative to the mean diagonal of Phi^T Phi [-]. Small enough
+/// that its bias (about kRidge x the condition number, relative) stays far below the
+/// finite-difference error of the targets, large enough to keep Phi^T Phi + lambda I positive
+/// definite in floating point (kernels the demo barely excites at x ~ x_end) and the weights
+/// bounded. Unit-free: the trace scales with the basis, not with the DoF's units.
+inline constexpr double kRidge = 1e-10;
+/// Height at which neighbouring kernels cross in a kLeastSquares fit [-]: dmpbbo's default for
+/// its least-squares RBFN (intersection_height 0.7; its LWR uses 0.5, as kLwr does here). A
+/// global solve uses the overlap that per-kernel regression would blur: on the 1 s min-jerk
+/// demo at 1 kHz, 3 DoF x 10 kernels reproduce to 5.6e-3 at 0.5 and 2.7e-3 at 0.7.
+inline constexpr double kLeastSquaresCrossing = 0.7;
+/// A kernel activation exp(-e) with exponent e above this counts as 0 [-]: exp(-50) ~ 2e-22 is
+/// 1e-6 of the rounding of the largest activation at any phase (>= the crossing height, 1/2 or more),
+/// and skipping those kernels spares the exponentials and keeps subnormals out of the sums.
+inline constexpr double kNegligibleExponent = 50.0;
+
 /// Largest orientation integration sub-step [s].
 inline constexpr double kMaxOrientationSubstep = 1e-3;
 /// |g - y0| below this makes a DoF degenerate under kIjspeert (Eq. 2 undefined) [DoF units].
@@ -80,6 +111,7 @@ struct DmpConfig {
   double alpha_y = 25.0;          ///< spring-damper gain [-]
   double beta_y = 25.0 / 4.0;     ///< critically damped [-]
   double x_end = 0.01;            ///< phase at t = tau [-]
+  FitMethod fit = FitMethod::kLwr; ///< how the forcing-term weights are solved
 };
 
 /// Immutable DMP parameters: the learned model plus the start, goal and duration it rolls out
@@ -122,7 +154,26 @@ std::string to_bytes(const DmpParams& params);
 /// sample and duration. Velocities and accelerations come from second-order finite differences.
 /// Throws furrow::Error for fewer than 10 samples or non-finite values, and DegenerateDofError
 /// for a kIjspeert DoF whose start equals its goal.
+///
+/// Scratch: a thread_local workspace inside dmp.cc that only grows. The API stays fit(demo,
+/// config); fits on different threads never share scratch (thread-safe without locks); a
+/// steady-state fit (sizes no larger than an earlier fit on the same thread) allocates nothing
+/// but its result, and the overload below that refits into an existing DmpParams allocates
+/// nothing at all. Cost: each thread that fitted keeps its largest scratch, about
+/// (2 n_basis + 3 n_dofs + 6) x n_samples doubles (1.6 MB for 50 DoF x 60 kernels x 1001
+/// samples), until it exits.
 DmpParams fit(const Trajectory& demo, const DmpConfig& config);
+/// fit() into `out`, reusing its storage: allocates nothing when `out` already holds a fit of a
+/// demo with the same columns and config, and the workspace is warm (see above).
+void fit(const Trajectory& demo, const DmpConfig& config, DmpParams& out);
+
+/// The weight solve of fit() on its own: weights (f.cols() x basis.size()) of the forcing term
+/// F(x) x for targets `f_target` (n_samples x n_dofs) at phases `x` (n_samples), epsilon = x,
+/// with `ridge` in place of kRidge for kLeastSquares (0: plain least squares). Throws
+/// furrow::Error if the least-squares normal matrix is not positive definite.
+Eigen::MatrixXd forcing_weights(const Basis& basis, const Eigen::VectorXd& x,
+                                const Eigen::MatrixXd& f_target, FitMethod method,
+                                double ridge = kRidge);
 
 /// Per-rollout mutable state and preallocated scratch. Build once per (params, dt); step() does
 /// not allocate.
