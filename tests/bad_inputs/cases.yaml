@@ -137,6 +137,11 @@ cases:
   input: task/unknown_key.yaml
   args: demos --task {in}/task/unknown_key.yaml --out {out}/demos
   expect: ["task/unknown_key.yaml:15", "key 'speed'", "unknown key"]
+- name: task_unknown_fit
+  kind: task
+  input: task/unknown_fit.yaml
+  args: demos --task {in}/task/unknown_fit.yaml --out {out}/demos
+  expect: ["task/unknown_fit.yaml:15", "key 'fit'", "expected lwr or ls, got 'ridge'"]
 - name: task_missing_scene_file
   kind: task
   input: task/missing_scene_file.yaml
@@ -462,6 +467,10 @@ cases:
   kind: cli
   args: dmp fit {in}/csv/good_near.csv --formulation hoffmann --out {out}/m.json
   expect: ["formulation: expected ijspeert, relative or pastor2009, got 'hoffmann'"]
+- name: cli_unknown_fit
+  kind: cli
+  args: dmp fit {in}/csv/good_near.csv --fit ridge --out {out}/m.json
+  expect: ["--fit: expected lwr or ls, got 'ridge'"]
 - name: cli_too_few_kernels
   kind: cli
   args: dmp fit {in}/csv/good_near.csv --kernels 1 --out {out}/m.json

@@ -99,12 +99,18 @@ double reproduction_npe(const Trajectory& demo, const dmp::DmpParams& p) {
 
 struct FitOptions {
   std::string demo, out, formulation = "ijspeert";
+  std::string fit = dmp::to_string(dmp::DmpConfig{}.fit);
   int kernels = 50;
 };
 
 void run_fit(const FitOptions& o) {
   dmp::DmpConfig config;
   config.formulation = dmp::parse_formulation(o.formulation);
+  try {
+    config.fit = dmp::parse_fit_method(o.fit);
+  } catch (const Error& e) {
+    throw Error(std::string("--") + e.what());
+  }
   config.n_basis = o.kernels;
   check_kernels(o.kernels);
   io::refuse_overwriting_input(o.out, {o.demo}, "--out");
@@ -112,8 +118,8 @@ void run_fit(const FitOptions& o) {
   const dmp::DmpParams p = fit_demo(demo, o.demo, config);
   const double npe = reproduction_npe(demo, p);
   io::save_dmp(o.out, p);
-  std::printf("fitted a DMP (%s) to %s: %d position DoF(s)%s, %d kernels, tau %.4g s, dt %.4g s\n",
-              dmp::to_string(p.formulation), o.demo.c_str(), p.n_dofs(),
+  std::printf("fitted a DMP (%s, %s fit) to %s: %d position DoF(s)%s, %d kernels, tau %.4g s, dt %.4g s\n",
+              dmp::to_string(p.formulation), dmp::to_string(config.fit), o.demo.c_str(), p.n_dofs(),
               p.has_orientation() ? " + orientation" : "", p.basis.size(), p.tau, p.dt);
   std::printf("reproduction NPE (Eq. 9) %.3g; wrote %s\n", npe, o.out.c_str());
 }
@@ -219,6 +225,9 @@ void add_dmp_commands(CLI::App& app) {
   fit->add_option("--out", fit_o->out, "Model JSON to write")->required();
   fit->add_option("--kernels", fit_o->kernels, "Gaussian kernels per DoF")->capture_default_str();
   fit->add_option("--formulation", fit_o->formulation, "ijspeert | relative | pastor2009")
+      ->capture_default_str();
+  fit->add_option("--fit", fit_o->fit,
+                  "lwr (per-kernel locally weighted regression) | ls (global ridge least squares)")
       ->capture_default_str();
   fit->callback([fit_o] { run_fit(*fit_o); });
 
