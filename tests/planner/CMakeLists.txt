@@ -14,3 +14,6 @@ furrow_add_test(dmp_no_malloc_test SOURCES dmp_no_malloc_test.cc
 target_include_directories(dmp_no_malloc_test PRIVATE ${PROJECT_SOURCE_DIR}/planner/include)
 target_compile_definitions(dmp_no_malloc_test PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 target_compile_options(dmp_no_malloc_test PRIVATE -UNDEBUG)
+
+# LS against LWR on the four tasks' recorded demonstrations (needs the demonstrator: io).
+furrow_add_test(dmp_fit_robustness_test SOURCES dmp_fit_robustness_test.cc LIBS furrow_experiments)
