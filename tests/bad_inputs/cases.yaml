@@ -137,11 +137,6 @@ cases:
   input: task/unknown_key.yaml
   args: demos --task {in}/task/unknown_key.yaml --out {out}/demos
   expect: ["task/unknown_key.yaml:15", "key 'speed'", "unknown key"]
-- name: task_unknown_fit
-  kind: task
-  input: task/unknown_fit.yaml
-  args: demos --task {in}/task/unknown_fit.yaml --out {out}/demos
-  expect: ["task/unknown_fit.yaml:15", "key 'fit'", "expected lwr or ls, got 'ridge'"]
 - name: task_missing_scene_file
   kind: task
   input: task/missing_scene_file.yaml

@@ -149,16 +149,6 @@ void read_demonstrator(const YamlReader& r, const YAML::Node& n, sim::Demonstrat
   }
 }
 
-/// `fit: lwr | ls` (optional).
-dmp::FitMethod read_fit(const YamlReader& r, const YAML::Node& root) {
-  if (!root["fit"]) return dmp::DmpConfig{}.fit;
-  const std::string value = r.string(root["fit"], "fit");
-  for (dmp::FitMethod m : {dmp::FitMethod::kLwr, dmp::FitMethod::kLeastSquares}) {
-    if (value == dmp::to_string(m)) return m;
-  }
-  r.fail(root["fit"], "fit", "expected lwr or ls, got '" + printable(value) + "'");
-}
-
 }  // namespace
 
 std::vector<std::string> task_names() { return {"harvesting", "digging", "seeding", "irrigation"}; }
@@ -167,8 +157,7 @@ sim::TaskSpec load_task(const std::string& path) {
   const YamlReader r(path);
   const YAML::Node& root = r.root();
   r.check_keys(root, "", {"task", "scene", "grid", "boundary_targets", "middle_target", "workspace",
-                          "tolerances", "approach", "poses", "segments", "intended_contacts", "goal", "demonstrator",
-                          "fit"});
+                          "tolerances", "approach", "poses", "segments", "intended_contacts", "goal", "demonstrator"});
   sim::TaskSpec t;
   t.source = path;
   t.name = r.name(r.child(root, "", "task"), "task");
@@ -290,13 +279,7 @@ sim::TaskSpec load_task(const std::string& path) {
   }
   read_demonstrator(r, r.child(root, "", "demonstrator"), t.demonstrator);
   t.goal = read_goal(r, r.child(root, "", "goal"), t);
-  read_fit(r, root);  // validated here; load_task_fit returns it
   return t;
-}
-
-dmp::FitMethod load_task_fit(const std::string& path) {
-  const YamlReader r(path);
-  return read_fit(r, r.root());
 }
 
 sim::TaskSpec load_task_by_name(const std::string& name_or_path) {

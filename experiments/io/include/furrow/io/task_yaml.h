@@ -7,7 +7,6 @@
 #include <string>
 #include <vector>
 
-#include "furrow/planner/dmp.h"
 #include "furrow/sim/task.h"
 
 namespace furrow::io {
@@ -17,11 +16,6 @@ std::vector<std::string> task_names();
 
 /// Loads and validates a task file.
 sim::TaskSpec load_task(const std::string& path);
-
-/// The task file's optional `fit:` (lwr | ls): how its demonstrations' DMPs solve for their
-/// forcing-term weights; dmp::DmpConfig's default when the key is absent. load_task validates the
-/// key as well. TaskSpec (sim/) does not carry it, so the episode runner does not read it yet.
-dmp::FitMethod load_task_fit(const std::string& path);
 
 /// A task by name (models/tasks/<name>.yaml) or by file path.
 sim::TaskSpec load_task_by_name(const std::string& name_or_path);
