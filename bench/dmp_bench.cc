@@ -4,8 +4,9 @@
 // BM_Fit's third argument is the fit method (0 lwr, 1 ls); its counter max_abs_error is the
 // reproduction error max |rollout - demo| over samples and DoFs (dmpbbo: 4.6e-5 at 6 x 50 and
 // 4.6e-3 at 3 x 10). Compare lwr and ls with
-//   furrow_bench --benchmark_filter=BM_Fit --benchmark_repetitions=10 \
+//   furrow_bench --benchmark_filter=BM_Fit --benchmark_repetitions=10
 //     --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true
+// (one command line).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
