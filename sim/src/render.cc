@@ -3,7 +3,12 @@
 #include <furrow/sim/render.h>
 #include <png.h>
 
+#include <zlib.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
@@ -12,6 +17,61 @@ namespace furrow::sim {
 
 // ---------------------------------------------------------------- PNG files (libpng)
 
+namespace {
+
+// Measured on 8 frames of a harvesting episode at 320 x 240 (the scrubber frames), KB per frame
+// and ms to encode one (zlib 1.2.13):
+//   level 1, no filter        35.1 KB   1.9 ms
+//   level 1, Sub / Paeth      40.8 / 43.2 KB   2.5 / 3.1 ms
+//   level 3, no filter        31.8 KB   3.1 ms
+//   level 4, no filter        30.9 KB   3.3 ms   <- chosen (kPngLevel)
+//   level 6, all filters      37.8 KB   8.2 ms   (libpng's default)
+//   level 9, all filters      36.8 KB  48.3 ms
+//   (level 1, Sub, Z_RLE: 57 KB)
+// The scenes' random soil texture is noise that no row filter predicts: filters only add bytes.
+// At 640 x 480 the same holds (level 1: 77 KB without a filter, 83 KB with Sub, level 6 with all
+// filters 66.5 KB at 14x the time).
+constexpr int kPngFilter = PNG_FILTER_NONE;
+constexpr int kPngStrategy = Z_DEFAULT_STRATEGY;
+
+struct PngWriter {
+  png_structp png = nullptr;
+  png_infop info = nullptr;
+  std::FILE* file = nullptr;
+  char message[256] = {};
+  ~PngWriter() {
+    if (png) png_destroy_write_struct(&png, info ? &info : nullptr);
+    if (file) std::fclose(file);
+  }
+};
+
+void png_error_handler(png_structp png, png_const_charp message) {
+  auto* w = static_cast<PngWriter*>(png_get_error_ptr(png));
+  std::snprintf(w->message, sizeof w->message, "%s", message);
+  png_longjmp(png, 1);
+}
+void png_warning_handler(png_structp, png_const_charp) {}
+
+/// libpng's calls, under its setjmp (no C++ object lives in this frame).
+bool encode_png(PngWriter& w, const RgbImage& image) {
+  if (setjmp(png_jmpbuf(w.png))) return false;
+  png_init_io(w.png, w.file);
+  png_set_IHDR(w.png, w.info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
+               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_compression_level(w.png, kPngLevel);
+  png_set_compression_strategy(w.png, kPngStrategy);
+  png_set_filter(w.png, PNG_FILTER_TYPE_BASE, kPngFilter);
+  png_write_info(w.png, w.info);
+  const std::size_t row = static_cast<std::size_t>(image.width) * 3;
+  for (int y = 0; y < image.height; ++y) {
+    png_write_row(w.png, const_cast<png_bytep>(image.pixels.data() + static_cast<std::size_t>(y) * row));
+  }
+  png_write_end(w.png, nullptr);
+  return true;
+}
+
+}  // namespace
+
 void write_png(const std::string& path, const RgbImage& image) {
   if (image.width <= 0 || image.height <= 0 ||
       image.pixels.size() != static_cast<std::size_t>(image.width) * image.height * 3) {
@@ -19,16 +79,67 @@ void write_png(const std::string& path, const RgbImage& image) {
                         " x " + std::to_string(image.height) + " with " +
                         std::to_string(image.pixels.size()) + " bytes, expected w*h*3");
   }
-  png_image png;
-  std::memset(&png, 0, sizeof png);
-  png.version = PNG_IMAGE_VERSION;
-  png.width = static_cast<png_uint_32>(image.width);
-  png.height = static_cast<png_uint_32>(image.height);
-  png.format = PNG_FORMAT_RGB;
-  png.flags = PNG_IMAGE_FLAG_FAST;  // about 3x faster to encode, files about 1.3x larger
-  if (!png_image_write_to_file(&png, path.c_str(), 0, image.pixels.data(), 0, nullptr)) {
-    throw furrow::Error(path + ": cannot write PNG: " + png.message);
+  PngWriter w;
+  w.file = std::fopen(path.c_str(), "wb");
+  if (!w.file) throw furrow::Error(path + ": cannot write PNG: " + std::strerror(errno));
+  w.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &w, png_error_handler, png_warning_handler);
+  if (w.png) w.info = png_create_info_struct(w.png);
+  if (!w.png || !w.info) throw furrow::Error(path + ": cannot write PNG: out of memory");
+  if (!encode_png(w, image)) throw furrow::Error(path + ": cannot write PNG: " + w.message);
+  const int closed = std::fclose(w.file);
+  w.file = nullptr;
+  if (closed != 0) throw furrow::Error(path + ": cannot write PNG: " + std::strerror(errno));
+}
+
+RgbImage half_size(const RgbImage& image) {
+  RgbImage out;
+  out.width = std::max(1, image.width / 2);
+  out.height = std::max(1, image.height / 2);
+  out.pixels.resize(static_cast<std::size_t>(out.width) * out.height * 3);
+  const auto at = [&](int x, int y, int c) {
+    x = std::min(x, image.width - 1);
+    y = std::min(y, image.height - 1);
+    return static_cast<int>(image.pixels[(static_cast<std::size_t>(y) * image.width + x) * 3 + c]);
+  };
+  for (int y = 0; y < out.height; ++y) {
+    for (int x = 0; x < out.width; ++x) {
+      for (int c = 0; c < 3; ++c) {
+        const int sum = at(2 * x, 2 * y, c) + at(2 * x + 1, 2 * y, c) + at(2 * x, 2 * y + 1, c) + at(2 * x + 1, 2 * y + 1, c);
+        out.pixels[(static_cast<std::size_t>(y) * out.width + x) * 3 + c] = static_cast<std::uint8_t>((sum + 2) / 4);
+      }
+    }
   }
+  return out;
+}
+
+// ---------------------------------------------------------------- cameras
+
+CameraView CameraView::free(const std::array<double, 3>& lookat, double distance, double azimuth, double elevation) {
+  CameraView v;
+  v.lookat = lookat;
+  v.distance = distance;
+  v.azimuth = azimuth;
+  v.elevation = elevation;
+  return v;
+}
+
+std::string CameraView::label() const {
+  if (!is_free()) return name;
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "free az %.0f el %.0f d %.2f at (%.2f, %.2f, %.2f)", azimuth, elevation, distance,
+                lookat[0], lookat[1], lookat[2]);
+  return buf;
+}
+
+std::array<double, 3> camera_position(const ModelPtr& model, const mjData* d, const CameraView& view) {
+  if (!view.is_free()) {
+    const int id = camera_id(model, view.name);
+    return {d->cam_xpos[3 * id], d->cam_xpos[3 * id + 1], d->cam_xpos[3 * id + 2]};
+  }
+  const double az = view.azimuth * mjPI / 180.0, el = view.elevation * mjPI / 180.0;
+  const double forward[3] = {std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
+  return {view.lookat[0] - view.distance * forward[0], view.lookat[1] - view.distance * forward[1],
+          view.lookat[2] - view.distance * forward[2]};
 }
 
 RgbImage read_png(const std::string& path) {
@@ -221,18 +332,26 @@ int OffscreenRenderer::text_char_width() const {
   return std::max(1, sum / 26);
 }
 
-RgbImage OffscreenRenderer::render(const mjData* d, const std::string& camera, const Overlay& overlay) {
+RgbImage OffscreenRenderer::render(const mjData* d, const CameraView& camera, const Overlay& overlay) {
   return render(d, camera, overlay, impl_->width, impl_->height);
 }
 
-RgbImage OffscreenRenderer::render(const mjData* d, const std::string& camera, const Overlay& overlay,
+RgbImage OffscreenRenderer::render(const mjData* d, const CameraView& camera, const Overlay& overlay,
                                    int w, int h) {
   impl_->check_viewport(w, h);
   const mjModel* m = impl_->model.get();
   mjvCamera cam;
   mjv_defaultCamera(&cam);
-  cam.type = mjCAMERA_FIXED;
-  cam.fixedcamid = camera_id(impl_->model, camera);
+  if (camera.is_free()) {
+    cam.type = mjCAMERA_FREE;
+    for (int i = 0; i < 3; ++i) cam.lookat[i] = camera.lookat[static_cast<std::size_t>(i)];
+    cam.distance = camera.distance;
+    cam.azimuth = camera.azimuth;
+    cam.elevation = camera.elevation;
+  } else {
+    cam.type = mjCAMERA_FIXED;
+    cam.fixedcamid = camera_id(impl_->model, camera.name);
+  }
 
   impl_->make_current();
   mjvScene& scn = impl_->scene;

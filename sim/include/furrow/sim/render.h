@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace furrow::sim {
@@ -36,8 +37,17 @@ struct RgbImage {
 };
 
 /// Write `image` as an 8-bit RGB PNG. Deterministic: the same image gives the same bytes.
+/// Encoding: zlib level kPngLevel, no row filter: measured on the scenes' frames, smaller than
+/// libpng's default (level 6, adaptive filters) and 2.5x faster; the numbers are in render.cc.
 /// \throws furrow::Error naming `path` on failure.
 void write_png(const std::string& path, const RgbImage& image);
+
+/// zlib level of write_png (1 fastest .. 9 smallest).
+inline constexpr int kPngLevel = 4;
+
+/// `image` scaled down by 2 in each direction (each pixel the mean of a 2 x 2 block, odd last
+/// row/column dropped; at least 1 x 1). Deterministic.
+RgbImage half_size(const RgbImage& image);
 
 /// Read a PNG (any colour type) into 8-bit RGB. \throws furrow::Error naming `path`.
 RgbImage read_png(const std::string& path);
@@ -78,6 +88,30 @@ struct Overlay {
   OverlayText text;
 };
 
+/// A view of the scene: a fixed camera of the model by name, or a free camera (mjCAMERA_FREE)
+/// looking at `lookat` from `distance` at `azimuth` / `elevation` (MuJoCo's convention:
+/// degrees; the camera sits at lookat - distance * (cos el cos az, cos el sin az, sin el), so a
+/// negative elevation looks down). Converts from a camera name, so render(d, "front") works.
+struct CameraView {
+  std::string name;                     ///< fixed camera; "" = free camera
+  std::array<double, 3> lookat{};       ///< [m] (free)
+  double distance = 1.5;                ///< [m] (free)
+  double azimuth = 0.0;                 ///< [deg] (free)
+  double elevation = -30.0;             ///< [deg] (free)
+
+  CameraView() = default;
+  CameraView(std::string camera_name) : name(std::move(camera_name)) {}  // NOLINT: implicit on purpose
+  CameraView(const char* camera_name) : name(camera_name) {}              // NOLINT
+  static CameraView free(const std::array<double, 3>& lookat, double distance, double azimuth, double elevation);
+  bool is_free() const { return name.empty(); }
+  /// "front", or "free az 135 el -30 d 1.8 at (0.52, -0.31, 0.74)".
+  std::string label() const;
+};
+
+/// Where the camera of `view` is in the world [m]: cam_xpos of a fixed camera (d's positions
+/// must be computed), or the free camera's position. \throws furrow::Error for an unknown name.
+std::array<double, 3> camera_position(const ModelPtr& model, const mjData* d, const CameraView& view);
+
 /// OSMesa + MuJoCo offscreen renderer bound to one model (not owned; must outlive it).
 class OffscreenRenderer {
  public:
@@ -96,14 +130,14 @@ class OffscreenRenderer {
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
 
-  /// Render `d` (positions computed: mj_forward or mj_kinematics + mj_camlight) from the named
-  /// fixed camera of the model, with an optional overlay. The image is width x height.
-  /// \throws furrow::Error naming the model file and the camera if there is no such camera.
-  RgbImage render(const mjData* d, const std::string& camera, const Overlay& overlay = {});
+  /// Render `d` (positions computed: mj_forward or mj_kinematics + mj_camlight) from a named
+  /// fixed camera of the model or a free camera, with an optional overlay. The image is width x
+  /// height. \throws furrow::Error naming the model file and the camera if there is no such camera.
+  RgbImage render(const mjData* d, const CameraView& camera, const Overlay& overlay = {});
 
   /// Render the same into a smaller viewport (w x h, at most the renderer's size): the text
   /// keeps its size in pixels, so it stays readable on contact-sheet tiles.
-  RgbImage render(const mjData* d, const std::string& camera, const Overlay& overlay, int w, int h);
+  RgbImage render(const mjData* d, const CameraView& camera, const Overlay& overlay, int w, int h);
 
   /// An image of only text on a dark background (a title strip), w x h at most the renderer's.
   RgbImage render_text(const OverlayText& text, int w, int h);
