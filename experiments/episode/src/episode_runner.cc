@@ -348,6 +348,7 @@ struct EpisodeRunner::Impl {
                                   format_sig(static_cast<double>(joints.size()) * dt(), 4) + " s): residual " +
                                   format_sig(st.position_residual, 4) + " m, " + format_sig(st.orientation_residual, 4) + " rad";
         p.ik_reason = pinned.empty() ? "ik" : "joint-limit";
+        p.ik_fail_sample = static_cast<int>(joints.size());
         p.ik_detail = pinned.empty() ? "the arm cannot follow the plan at " + where
                                      : "the arm reaches its joint limits (" + pinned + ") at " + where;
       }
@@ -416,6 +417,7 @@ struct EpisodeRunner::Impl {
       generalize::Query query;
       query.target = target;
       query.fixed = fixed;
+      bool move_end_unheld = false;  // the ik verdict is about this move's last sample
       if (move.joint_space) {
         // the configuration holding the move's end pose nearest to the method's blend of its
         // demonstrations' configurations there (home itself for the fold)
@@ -435,6 +437,7 @@ struct EpisodeRunner::Impl {
           } else if (out.ik_reason.empty()) {
             out.ik_reason = "ik";
             out.ik_detail = "no configuration holds the end of a joint-space move of segment '" + seg.name + "'";
+            move_end_unheld = true;
           }
         }
         query.y0 = realised ? Eigen::VectorXd(realised->joints.values.row(m == 0 ? 0 : realised_moves[m - 1].last).transpose()) : q;
@@ -455,6 +458,7 @@ struct EpisodeRunner::Impl {
       out.extrapolated = out.extrapolated || g.extrapolated;
       const Trajectory traj = rollout(g.dmp, dt());
       const int n = traj.n_samples() - 1;
+      if (move_end_unheld) out.ik_fail_sample = base + n;
       if (move.joint_space) {
         for (int k = 1; k <= n; ++k) {
           q = traj.values.row(k).transpose().cwiseMax(chain.lower_limits()).cwiseMin(chain.upper_limits());
@@ -576,6 +580,7 @@ struct EpisodeRunner::Impl {
       for (int j = 0; j < chain.n_joints() && p.ik_reason.empty(); ++j) {
         if (q(j) < chain.lower_limits()(j) || q(j) > chain.upper_limits()(j)) {
           p.ik_reason = "joint-limit";
+          p.ik_fail_sample = static_cast<int>(k);
           p.ik_detail = "joint '" + chain.joints()[j].name + "' is planned at " + format_sig(q(j), 4) + " at sample " +
                         std::to_string(k) + ", outside its limits [" + format_sig(chain.lower_limits()(j), 4) + ", " +
                         format_sig(chain.upper_limits()(j), 4) + "]";
@@ -644,6 +649,7 @@ struct EpisodeRunner::Impl {
         const double ratio = speed / chain.velocity_limits()(j);
         if (ratio > 1.0 && out.ik_reason.empty()) {
           out.ik_reason = "ik";
+          out.ik_fail_sample = static_cast<int>(k);
           out.ik_detail = "joint '" + chain.joints()[j].name + "' would move at " + format_sig(speed, 4) + " per s between samples " +
                           std::to_string(k - 1) + " and " + std::to_string(k) + " (t = " + format_sig(out.tool.t(k), 4) +
                           " s), over its velocity limit " + format_sig(chain.velocity_limits()(j), 4);
@@ -660,6 +666,7 @@ struct EpisodeRunner::Impl {
     Eigen::VectorXd q = sim::chain_home();
     std::vector<Eigen::VectorXd> joints;
     p.ik_reason.clear();
+    p.ik_fail_sample = -1;
     follow(rows, 0, q, joints, p);
     p.joints.resize(static_cast<Eigen::Index>(joints.size()), chain.n_joints());
     for (size_t k = 0; k < joints.size(); ++k) p.joints.row(static_cast<Eigen::Index>(k)) = joints[k].transpose();
