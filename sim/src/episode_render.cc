@@ -2,6 +2,7 @@
 // and the contacts drawn into the scene (episode_render.h).
 #include <furrow/sim/episode_render.h>
 #include <furrow/sim/model.h>
+#include <furrow/sim/robot.h>
 
 #include <algorithm>
 #include <cmath>
@@ -23,6 +24,7 @@ constexpr Rgba kBoxColour{1.00f, 1.00f, 1.00f, 0.55f};
 constexpr Rgba kToolNowColour{0.10f, 0.35f, 1.00f, 0.8f};
 constexpr Rgba kContactColour{1.00f, 0.00f, 0.00f, 0.75f};
 constexpr Rgba kObjectColour{1.00f, 0.00f, 1.00f, 0.85f};
+constexpr Rgba kFailColour{1.00f, 0.00f, 0.00f, 0.9f};
 
 constexpr double kPlanWidth = 3.0;        // [px]
 constexpr double kDemoWidth = 2.0;        // [px]
@@ -33,6 +35,7 @@ constexpr double kExitRadius = 0.018;     // [m]
 constexpr double kToolNowRadius = 0.012;  // [m]
 constexpr double kContactRadius = 0.025;  // [m]
 constexpr double kObjectRadius = 0.015;   // [m]
+constexpr double kFailRadius = 0.035;     // [m]: the failing sample, larger than every other marker
 constexpr int kContactSubsamples = 16;    // states tried between two frames to find a contact
 constexpr int kSeparator = 4;             // [px] between contact-sheet tiles
 constexpr int kSheetColumns = 4;
@@ -136,6 +139,39 @@ std::vector<StateFrame> home_frames(const ModelPtr& model, double duration, doub
   return frames;
 }
 
+std::vector<StateFrame> plan_frames(const ModelPtr& model, const Eigen::VectorXd& t, const Eigen::MatrixXd& joints,
+                                    int last_sample, double fps) {
+  constexpr int kArmJoints = 8;  // torso, arm_1..7
+  if (joints.rows() != t.size() || joints.cols() != kArmJoints || joints.rows() == 0) {
+    throw furrow::Error("plan frames: expected n x 8 joints at n times, got " + std::to_string(joints.rows()) + " x " +
+                        std::to_string(joints.cols()) + " at " + std::to_string(t.size()));
+  }
+  if (!(fps > 0.0)) throw furrow::Error("plan frames: expected fps > 0");
+  const int last = std::clamp(last_sample, 0, static_cast<int>(t.size()) - 1);
+  const RobotIndex robot = make_robot_index(model);
+  const std::vector<StateFrame> home = home_frames(model, 0.0, fps);
+  const auto state_at = [&](double when) {
+    StateFrame f{when, home.front().qpos};
+    const auto* begin = t.data();
+    const int k = static_cast<int>(std::upper_bound(begin, begin + last + 1, when) - begin);  // t(k-1) <= when < t(k)
+    Eigen::VectorXd q;
+    if (k <= 0) q = joints.row(0).transpose();
+    else if (k > last) q = joints.row(last).transpose();
+    else {
+      const double w = (when - t(k - 1)) / (t(k) - t(k - 1));
+      q = (1.0 - w) * joints.row(k - 1).transpose() + w * joints.row(k).transpose();
+    }
+    for (int j = 0; j < kArmJoints; ++j) f.qpos[static_cast<std::size_t>(robot.joint_qpos_adr[static_cast<std::size_t>(j)])] = q(j);
+    return f;
+  };
+  std::vector<StateFrame> frames;
+  const double start = t(0), end = t(last);
+  const int n = static_cast<int>(std::floor((end - start) * fps + 1e-9)) + 1;
+  for (int k = 0; k < n; ++k) frames.push_back(state_at(start + k / fps));
+  if (frames.back().t < end - 1e-9) frames.push_back(state_at(end));  // the failing moment itself
+  return frames;
+}
+
 double grey_variance(const RgbImage& image) {
   double sum = 0.0, sum_sq = 0.0;
   const std::size_t n = static_cast<std::size_t>(image.width) * image.height;
@@ -230,6 +266,13 @@ struct EpisodeRenderer::Impl {
   std::vector<OverlayGeom> fixed;                    // paths, box, target, exits
   std::set<std::pair<int, int>> collision_pairs;     // geom ids, lower first
   std::vector<std::pair<double, Eigen::Vector3d>> collision_points;  // (t, first contact point)
+  struct FirstContact {
+    bool found = false;
+    int geom1 = -1, geom2 = -1;
+    Eigen::Vector3d at = Eigen::Vector3d::Zero();
+    std::vector<double> qpos;  // the state where it was found
+    double t = 0.0;
+  } first_contact;
 
   Impl(const ModelPtr& m, int w, int h, RenderQuality q) : model(m), renderer(m, w, h, q), data(make_data(m)) {}
 
@@ -266,6 +309,7 @@ struct EpisodeRenderer::Impl {
     for (int g = 0; g < model->ngeom; ++g) geom_by_name[object_name(model.get(), mjOBJ_GEOM, g)] = g;
     collision_pairs.clear();
     collision_points.clear();
+    first_contact = FirstContact{};
     for (const ContactEvent& c : overlay.collisions) {
       const auto a = geom_by_name.find(c.geom1), b = geom_by_name.find(c.geom2);
       if (a == geom_by_name.end() || b == geom_by_name.end()) continue;
@@ -280,9 +324,9 @@ struct EpisodeRenderer::Impl {
       const StateFrame& f1 = frames[std::min(k + 1, frames.size() - 1)];
       Eigen::Vector3d at = Eigen::Vector3d::Zero();
       bool found = false;
+      std::vector<double> q(f0.qpos.size());
       for (int s = 0; s <= kContactSubsamples && !found; ++s) {
         const double w = static_cast<double>(s) / kContactSubsamples;
-        std::vector<double> q(f0.qpos.size());
         for (std::size_t i = 0; i < q.size(); ++i) q[i] = (1.0 - w) * f0.qpos[i] + w * f1.qpos[i];
         set_state(q, (1.0 - w) * f0.t + w * f1.t);
         const std::set<std::pair<int, int>> all = collision_pairs;
@@ -292,9 +336,11 @@ struct EpisodeRenderer::Impl {
       }
       if (!found) {  // not touching in any state tried: the robot geom's position then
         set_state(f0.qpos, f0.t);
+        q = f0.qpos;
         const int g = a->second;
         at = Eigen::Vector3d(data->geom_xpos[3 * g], data->geom_xpos[3 * g + 1], data->geom_xpos[3 * g + 2]);
       }
+      if (collision_points.empty()) first_contact = {true, a->second, b->second, at, q, when};
       collision_points.emplace_back(when, at);
     }
   }
@@ -319,9 +365,19 @@ struct EpisodeRenderer::Impl {
 
   std::string outcome_line(std::size_t wrap_at) const {
     std::string s = overlay.success ? "SUCCESS" : "FAILED: " + overlay.reason;
-    if (!overlay.executed) s += " (not executed)";
+    if (!overlay.executed) s += overlay.animated ? " (not executed: the plan's IK is shown)" : " (not executed)";
     if (!overlay.detail.empty()) s += " - " + overlay.detail;
+    if (failing_sample() >= 0) {
+      const int k = failing_sample();
+      s += " [red sphere: sample " + std::to_string(k) + ", t = " + format_fixed(overlay.plan.t(k), 2) + " s]";
+    }
+    if (!overlay.still_note.empty()) s += " [" + overlay.still_note + "]";
     return wrap(s, wrap_at);
+  }
+
+  int failing_sample() const {
+    return overlay.failing_sample >= 0 && overlay.failing_sample < overlay.plan.n_samples() && overlay.plan.values.cols() >= 3
+               ? overlay.failing_sample : -1;
   }
 
   Overlay overlay_at(int k, bool tile) {
@@ -332,6 +388,7 @@ struct EpisodeRenderer::Impl {
     if (overlay.plan.n_samples() > 0) o.geoms.push_back(sphere(plan_at(overlay.plan, f.t), kToolNowRadius, kToolNowColour));
     Eigen::Vector3d at = Eigen::Vector3d::Zero();
     if (pair_contact(at)) o.geoms.push_back(sphere(at, kContactRadius, kContactColour));
+    if (failing_sample() >= 0) o.geoms.push_back(sphere(position(overlay.plan, failing_sample()), kFailRadius, kFailColour));
     bool collided = false;
     for (const auto& [t, p] : collision_points) {
       if (f.t + 1e-9 >= t) {
@@ -351,6 +408,9 @@ struct EpisodeRenderer::Impl {
     if (tile) {
       o.text.top_left = time + "\n" + segment_label(f.t);
       if (collided) o.text.bottom_left = "contact (red)";
+      if (failing_sample() >= 0 && f.t + 1e-9 >= overlay.plan.t(failing_sample())) {
+        o.text.bottom_left = overlay.reason + " at sample " + std::to_string(failing_sample()) + " (red)";
+      }
       return o;
     }
     const std::size_t chars = wrap_width(renderer.width());
@@ -358,6 +418,10 @@ struct EpisodeRenderer::Impl {
     o.text.bottom_left = outcome_line(chars);
     o.text.bottom_right = "plan\ndemo\nout of box, contact\ntarget\nobject at the end";
     o.text.bottom_right2 = "blue\norange\nred\nyellow\nmagenta";
+    if (failing_sample() >= 0) {
+      o.text.bottom_right += "\nfailing sample";
+      o.text.bottom_right2 += "\nlarge red";
+    }
     return o;
   }
 };
@@ -389,7 +453,7 @@ void EpisodeRenderer::set_episode(const EpisodeOverlay& overlay, const std::vect
 
 int EpisodeRenderer::n_frames() const { return static_cast<int>(impl_->frames.size()); }
 
-RgbImage EpisodeRenderer::frame(int k, const std::string& camera) {
+RgbImage EpisodeRenderer::frame(int k, const CameraView& camera) {
   if (k < 0 || k >= n_frames()) throw furrow::Error("frame " + std::to_string(k) + " outside 0.." + std::to_string(n_frames() - 1));
   const Overlay o = impl_->overlay_at(k, false);
   return impl_->renderer.render(impl_->data.get(), camera, o);
@@ -404,10 +468,30 @@ std::vector<int> EpisodeRenderer::keyframes() const {
     if (e >= 0 && e < n_plan) must_t.push_back(s.overlay.plan.t(e));
   }
   for (const auto& c : s.collision_points) must_t.push_back(c.first);
+  if (s.failing_sample() >= 0) must_t.push_back(s.overlay.plan.t(s.failing_sample()));
   return choose_keyframes(frame_t, must_t);
 }
 
-RgbImage EpisodeRenderer::contact_sheet(const std::string& camera) {
+EpisodeRenderer::Contact EpisodeRenderer::first_contact() const {
+  const auto& c = impl_->first_contact;
+  Contact out;
+  out.found = c.found;
+  out.geom1 = c.geom1;
+  out.geom2 = c.geom2;
+  out.at = c.at;
+  out.state = {c.t, c.qpos};
+  return out;
+}
+
+CameraView EpisodeRenderer::choose_camera(const std::string& preferred) {
+  Impl& s = *impl_;
+  if (!s.first_contact.found) return CameraView(preferred);
+  s.set_state(s.first_contact.qpos, s.first_contact.t);
+  return choose_contact_camera(s.model, s.data.get(), s.first_contact.at, s.first_contact.geom1, s.first_contact.geom2,
+                               preferred);
+}
+
+RgbImage EpisodeRenderer::contact_sheet(const CameraView& camera) {
   Impl& s = *impl_;
   const int tw = s.renderer.width() / 2, th = s.renderer.height() / 2;
   std::vector<RgbImage> tiles;

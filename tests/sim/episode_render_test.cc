@@ -4,6 +4,7 @@
 #include <furrow/sim/episode_render.h>
 #include <furrow/sim/model.h>
 #include <furrow/sim/render.h>
+#include <furrow/sim/robot.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -264,6 +265,52 @@ TEST(KeyframesTest, GridOfTilesHasTheSeparatorsAndTheBanner) {
   EXPECT_EQ(g.pixels[((5 + 2 + 2) * g.width + 2) * 3], 200);  // first tile
   RgbImage other{9, 8, std::vector<std::uint8_t>(9 * 8 * 3, 0)};
   EXPECT_THROW(compose_grid({tile, other}, 4, 2), furrow::Error);
+}
+
+TEST(EpisodeRenderTest, FreeCameraShowsTheSceneFromElsewhere) {
+  const Scene s = digging();
+  EpisodeRenderer r(s.model, kWidth, kHeight, RenderQuality::kFast);
+  r.set_episode(overlay_leaving_box(), sweep(s));
+  const CameraView free = CameraView::free({0.5, -0.3, 0.7}, kFreeCameraDistance, 135.0, -30.0);
+  EXPECT_EQ(free.label(), "free az 135 el -30 d 1.80 at (0.50, -0.30, 0.70)");
+  const RgbImage a = r.frame(3, free);
+  EXPECT_GT(grey_variance(a), kMinVariance);
+  EXPECT_GT(share_different(a, r.frame(3, "front")), 0.1);
+  // its position is where MuJoCo puts a free camera: lookat - distance * forward
+  DataPtr d = make_data(s.model);
+  const std::array<double, 3> p = camera_position(s.model, d.get(), free);
+  const double az = 135.0 * mjPI / 180.0, el = -30.0 * mjPI / 180.0;
+  EXPECT_NEAR(p[0], 0.5 - 1.8 * std::cos(el) * std::cos(az), 1e-12);
+  EXPECT_NEAR(p[2], 0.7 - 1.8 * std::sin(el), 1e-12);
+  // without a collision the preferred camera is kept
+  EXPECT_EQ(r.choose_camera("side").label(), "side");
+}
+
+TEST(EpisodeRenderTest, PlanFramesFollowTheJointsUpToTheLastSample) {
+  const Scene s = digging();
+  const int n = 21;
+  Eigen::VectorXd t(n);
+  Eigen::MatrixXd q(n, 8);
+  for (int k = 0; k < n; ++k) {
+    t(k) = 0.05 * k;  // 0 .. 1 s
+    for (int j = 0; j < 8; ++j) q(k, j) = kRobotHome[static_cast<std::size_t>(j)] + 0.01 * k;
+  }
+  const double fps = 4.0;
+  const std::vector<StateFrame> frames = plan_frames(s.model, t, q, 15, fps);  // up to t = 0.75 s
+  ASSERT_EQ(frames.size(), 4u);  // 0, 0.25, 0.5, 0.75 s
+  EXPECT_DOUBLE_EQ(frames.back().t, 0.75);
+  const RobotIndex robot = make_robot_index(s.model);
+  const auto arm_1 = static_cast<std::size_t>(robot.joint_qpos_adr[1]);
+  EXPECT_NEAR(frames[1].qpos[arm_1], q(5, 1), 1e-12);
+  EXPECT_NEAR(frames.back().qpos[arm_1], q(15, 1), 1e-12);
+  // a last sample off the 1/fps grid is its own last frame
+  const std::vector<StateFrame> off = plan_frames(s.model, t, q, 17, fps);
+  ASSERT_EQ(off.size(), 5u);
+  EXPECT_DOUBLE_EQ(off.back().t, t(17));
+  // the rest of the state is home
+  const auto right_finger = static_cast<std::size_t>(robot.joint_qpos_adr[8]);
+  EXPECT_DOUBLE_EQ(off.back().qpos[right_finger], s.home[right_finger]);
+  EXPECT_THROW(plan_frames(s.model, t, q.leftCols(7), 5, fps), furrow::Error);
 }
 
 }  // namespace

@@ -14,6 +14,10 @@
 ///                            (from the collision's time on, at its first contact point)
 ///   where the object ended   magenta sphere once the plan has ended, and a magenta line to
 ///                            the target when that is the object's goal (the seed's miss)
+///   failing sample           a large red sphere at the planned tool position of the sample where
+///                            a plan that was not executed fails (ik, joint-limit: the sample
+///                            the arm cannot follow; workspace: the first sample outside the
+///                            box), and the text names the sample, its time and the reason
 ///   text                     task, method, target, time and segment; outcome and its reason
 /// Polylines are thinned to one line per kPathStep of path length (GL lines: a capsule costs
 /// about 30x more in software GL).
@@ -52,7 +56,10 @@ struct EpisodeOverlay {
   bool success = false;
   std::string reason;                    ///< "" on success, else the failure reason
   std::string detail;                    ///< what the reason measured
-  bool executed = true;                  ///< false: frames are the home pose (plan not run)
+  bool executed = true;                  ///< false: the plan was not run (animated or home pose)
+  bool animated = false;                 ///< frames follow the plan's IK (plan_frames), not executed
+  int failing_sample = -1;               ///< plan sample where it fails before execution, -1: none
+  std::string still_note;                ///< why a not executed episode is a still frame ("": it is not)
   bool has_object_final = false;         ///< draw where the task object ended up
   Eigen::Vector3d object_final = Eigen::Vector3d::Zero();  ///< [m]
   bool object_goal_is_target = false;    ///< also a line from object_final to the target (seeding)
@@ -61,6 +68,47 @@ struct EpisodeOverlay {
 /// Frames for an episode that was not executed (workspace, ik, degenerate): the scene's home
 /// keyframe every 1/fps over `duration` [s] (at least one frame).
 std::vector<StateFrame> home_frames(const ModelPtr& model, double duration, double fps);
+
+/// Frames of a plan that was not executed, animated: the robot's torso and arm_1..7 follow
+/// `joints` (n x 8, the IK of the plan, at times `t` [s]) every 1/fps from t(0) up to and
+/// including sample `last_sample` (a last frame exactly at its time is added when the 1/fps
+/// grid misses it); joints are interpolated linearly between samples. Everything else (fingers,
+/// objects) stays at the home keyframe. \throws furrow::Error on sizes that do not match.
+std::vector<StateFrame> plan_frames(const ModelPtr& model, const Eigen::VectorXd& t, const Eigen::MatrixXd& joints,
+                                    int last_sample, double fps);
+
+/// Camera choice for a collision. Rays are cast with mj_ray over the geoms of the groups shown
+/// by default (0, 1, 2), static geoms included. A target is in clear sight of a camera when it
+/// lies inside the camera's field of view (kViewMargin of it) and the first geom the ray from
+/// the camera hits is
+///   - no geom, or a geom within kSightTolerance of the target's distance, or
+///   - a geom of one of `allowed_bodies` (the contact's two bodies, the gripper's bodies)
+///     within kSightBodyTolerance of it (the surface in front of the point, visual meshes
+///     that are larger than the collision primitives).
+inline constexpr double kSightTolerance = 0.03;      ///< [m]
+inline constexpr double kSightBodyTolerance = 0.15;  ///< [m]
+inline constexpr double kViewMargin = 0.9;           ///< fraction of the half field of view
+inline constexpr double kFreeCameraDistance = 1.8;   ///< [m] of the generated cameras
+inline constexpr double kAspect = 4.0 / 3.0;         ///< of the rendered images (640 x 480)
+
+/// Whether `target` is in clear sight of `view` in state `d` (positions computed; see above).
+bool clear_sight(const ModelPtr& model, const mjData* d, const CameraView& view, const Eigen::Vector3d& target,
+                 const std::vector<int>& allowed_bodies);
+
+/// The bodies of the gripper: "gripper_link" and its subtree (empty if the model has none).
+std::vector<int> gripper_bodies(const ModelPtr& model);
+
+/// The cameras tried for a contact at `contact`, in order: `preferred`, the model's other
+/// cameras in id order, then free cameras at kFreeCameraDistance looking at the contact at
+/// azimuths 0, 45, .., 315 deg and elevations -20 and -45 deg (all of -20 first).
+std::vector<CameraView> camera_candidates(const ModelPtr& model, const Eigen::Vector3d& contact,
+                                          const std::string& preferred);
+
+/// The first of camera_candidates from which both the contact point (between geoms `geom1` and
+/// `geom2`) and the gripper (the position of body "gripper_link") are in clear sight in state
+/// `d`; `preferred` if none is. Deterministic.
+CameraView choose_contact_camera(const ModelPtr& model, const mjData* d, const Eigen::Vector3d& contact, int geom1,
+                                 int geom2, const std::string& preferred);
 
 /// Renders the frames of one episode. Owns an OffscreenRenderer: one per thread (render.h).
 class EpisodeRenderer {
@@ -77,13 +125,27 @@ class EpisodeRenderer {
 
   int n_frames() const;
   /// Frame `k` (0 .. n_frames - 1), full size, with the whole overlay and text.
-  RgbImage frame(int k, const std::string& camera);
+  RgbImage frame(int k, const CameraView& camera);
+
+  /// The camera that shows the episode: with a collision, choose_contact_camera at the state of
+  /// its first contact point (the first collision's); else `preferred`.
+  CameraView choose_camera(const std::string& preferred);
+
+  /// The first contact point of the first collision that set_episode located: its geoms, the
+  /// point [m] and the state where it was found (found = false without a collision).
+  struct Contact {
+    bool found = false;
+    int geom1 = -1, geom2 = -1;
+    Eigen::Vector3d at = Eigen::Vector3d::Zero();
+    StateFrame state;
+  };
+  Contact first_contact() const;
 
   /// The keyframes of the contact sheet (choose_keyframes over the frames).
   std::vector<int> keyframes() const;
   /// Contact sheet: a title strip, then the keyframes as half-size tiles in rows of 4, with
   /// 4 px separators. Tiles show the time and segment; the tile at a failure says so.
-  RgbImage contact_sheet(const std::string& camera);
+  RgbImage contact_sheet(const CameraView& camera);
 
   OffscreenRenderer& renderer();
 
