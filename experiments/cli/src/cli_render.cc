@@ -22,6 +22,7 @@ struct RenderOptions {
 
 void report(const render::RenderedEpisode& r) {
   if (!r.error.empty()) throw Error("render: " + r.error);
+  render::write_render_json(r);
   std::printf("%s: %s%s; %d frames (camera %s), contact sheet %s%s\n", r.title.c_str(),
               r.success ? "success" : ("FAILED (" + r.reason + ")").c_str(),
               r.detail.empty() ? "" : (": " + r.detail).c_str(), r.n_frames, r.camera.c_str(),
@@ -44,13 +45,18 @@ void add_render_command(CLI::App& app) {
                   "Output: with --results the renders root (default renders/<suite>); with --plan the episode "
                   "folder (default renders/plan/<plan name>)");
   cmd->add_flag("--allow-external", o->allow_external, "With --results: run the program of an external method's row");
-  cmd->add_option("--camera", o->settings.camera, "Camera of the scene: front, side, top, back (default front)");
+  cmd->add_option("--camera", o->settings.camera,
+                  "Camera of the scene: front, side, top, back (default: front, or one that sees a collision)");
+  cmd->add_option("--render-format", o->settings.format,
+                  "png (frames) | mp4 (episode.mp4, no frame files) | both; contact sheet always")
+      ->capture_default_str();
   cmd->add_option("--fps", o->settings.fps, "Frames per second of simulated time")->capture_default_str();
   cmd->add_option("--render-quality", o->settings.quality, "fast | quality")->capture_default_str();
   cmd->add_option("--width", o->settings.width, "Width [px] (at most the model's offwidth, 640)")->capture_default_str();
   cmd->add_option("--height", o->settings.height, "Height [px] (at most offheight, 480)")->capture_default_str();
   cmd->callback([o] {
     sim::parse_render_quality(o->settings.quality);  // bad values are input errors, before any work
+    render::parse_render_format(o->settings.format);
     episode::allow_external_methods(o->allow_external);
     if (!(o->settings.fps > 0.0)) throw Error("--fps: expected a positive number");
     if (!o->results.empty() == !o->plan.empty()) throw Error("render: give either --results DIR --episode ID or --plan FILE --task T");

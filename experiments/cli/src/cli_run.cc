@@ -61,7 +61,7 @@ int check_jobs(int jobs) {
 
 void add_run_command(CLI::App& app) {
   struct RunArgs {
-    std::string suite = "paper", out, shard = "1/1", render, quality = "fast", camera;
+    std::string suite = "paper", out, shard = "1/1", render, quality = "fast", camera, format = "both";
     int jobs = 0;
     std::vector<std::string> seeds;
     bool resume = false, update_baseline = false, force = false, allow_external = false;
@@ -77,7 +77,12 @@ void add_run_command(CLI::App& app) {
   run->add_flag("--force", o->force, "Write into a non-empty --out that holds no results of furrow's");
   run->add_option("--render", o->render, "none | failures | sample | all (default: the suite's render key)");
   run->add_option("--render-quality", o->quality, "fast (no shadows, no MSAA) | quality")->capture_default_str();
-  run->add_option("--camera", o->camera, "A camera of the scenes (front, side, top; default: the task's)");
+  run->add_option("--camera", o->camera,
+                  "A camera of the scenes (front, side, top, back; default: the task's, or one that sees a "
+                  "collision)");
+  run->add_option("--render-format", o->format,
+                  "png (frames) | mp4 (episode.mp4, no frame files) | both; contact sheets always")
+      ->capture_default_str();
   run->add_flag("--allow-external", o->allow_external,
                 "Run the programs the suite's external methods name (a suite is data until you say so)");
   run->add_flag("--update-baseline", o->update_baseline,
@@ -111,6 +116,8 @@ void add_run_command(CLI::App& app) {
     }
     ro.render_settings.quality = o->quality;
     ro.render_settings.camera = o->camera;
+    render::parse_render_format(o->format);  // a bad format is an error before anything runs
+    ro.render_settings.format = o->format;
     // results/<suite> and renders/<suite> side by side; with --out DIR, DIR/renders
     ro.renders_dir = o->out.empty() ? "renders/" + spec.name : ro.out + "/renders";
     const suite::RunStats st = suite::run(spec, ro);
@@ -123,7 +130,14 @@ void add_run_command(CLI::App& app) {
     }
     if (st.complete) std::printf("report: %s/report.md\n", ro.out.c_str());
     if (st.complete && ro.render != "none") {
-      std::printf("renders (%.0f s): %s/index.md\n", st.render_s, ro.renders_dir.c_str());
+      std::uintmax_t bytes = 0;
+      std::error_code ec;
+      for (auto it = std::filesystem::recursive_directory_iterator(ro.renders_dir, ec);
+           !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
+        if (it->is_regular_file(ec)) bytes += it->file_size(ec);
+      }
+      std::printf("renders (%.0f s, %.1f MB): %s/index.md\n", st.render_s, static_cast<double>(bytes) / 1e6,
+                  ro.renders_dir.c_str());
     } else if (st.complete) {
       std::string seeds;
       for (const std::string& seed : o->seeds) seeds += " --seed " + seed;

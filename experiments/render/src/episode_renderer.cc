@@ -4,14 +4,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
+#include <nlohmann/json.hpp>
 #include <set>
-#include <tuple>
 #include <sstream>
+#include <thread>
+#include <tuple>
 
 #include "furrow/io/csv.h"
 #include "furrow/io/files.h"
@@ -23,10 +28,15 @@
 #include "furrow/planner/format.h"
 #include "furrow/sim/goal_types.h"
 #include "furrow/sim/model.h"
+#include "furrow/sim/robot.h"
 
 namespace furrow::render {
 namespace fs = std::filesystem;
 namespace {
+
+/// x264's speed preset: "veryfast" encodes the quick suite's frames ~3x faster than the default
+/// "medium", and the files stay small (mostly still scenes).
+constexpr const char* kX264Preset = "veryfast";
 
 std::string frame_name(int k) {
   char buf[32];
@@ -39,11 +49,86 @@ bool ffmpeg_installed() {
   return installed;
 }
 
-void notice_no_ffmpeg() {
+void notice_no_ffmpeg(bool mp4_only) {
   static std::once_flag once;
-  std::call_once(once, [] {
-    std::fprintf(stderr, "furrow: notice: ffmpeg is not installed: no episode.mp4 (frames and contact sheets only)\n");
+  std::call_once(once, [mp4_only] {
+    std::fprintf(stderr, "furrow: notice: ffmpeg is not installed: no episode.mp4 (%s)\n",
+                 mp4_only ? "--render-format mp4 keeps the PNG frames instead" : "frames and contact sheets only");
   });
+}
+
+/// PNG frames written on a thread of their own while the caller renders the next ones: a
+/// bounded queue (kFrameQueue) in frame order; the first error stops it and is rethrown by
+/// finish(). Every frame goes to its own file, so the bytes do not depend on the timing.
+class FrameWriter {
+ public:
+  FrameWriter(std::string dir, bool half) : dir_(std::move(dir)), half_(half), thread_([this] { loop(); }) {}
+  ~FrameWriter() {
+    close();
+    if (thread_.joinable()) thread_.join();
+  }
+  FrameWriter(const FrameWriter&) = delete;
+  FrameWriter& operator=(const FrameWriter&) = delete;
+
+  void push(int k, sim::RgbImage image) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    room_.wait(lock, [&] { return queue_.size() < static_cast<std::size_t>(kFrameQueue) || !error_.empty(); });
+    if (!error_.empty()) throw Error(error_);
+    queue_.emplace_back(k, std::move(image));
+    ready_.notify_one();
+  }
+  void finish() {
+    close();
+    if (thread_.joinable()) thread_.join();
+    if (!error_.empty()) throw Error(error_);
+  }
+
+ private:
+  void close() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    closed_ = true;
+    ready_.notify_one();
+  }
+  void loop() {
+    for (;;) {
+      std::pair<int, sim::RgbImage> item;
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        ready_.wait(lock, [&] { return !queue_.empty() || closed_; });
+        if (queue_.empty()) return;
+        item = std::move(queue_.front());
+        queue_.pop_front();
+        room_.notify_one();
+      }
+      try {
+        sim::write_png((fs::path(dir_) / frame_name(item.first)).string(), half_ ? sim::half_size(item.second) : item.second);
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        error_ = e.what();
+        queue_.clear();
+        room_.notify_all();
+        return;
+      }
+    }
+  }
+
+  std::string dir_;
+  bool half_;
+  std::mutex mutex_;
+  std::condition_variable ready_, room_;
+  std::deque<std::pair<int, sim::RgbImage>> queue_;
+  bool closed_ = false;
+  std::string error_;
+  std::thread thread_;  // last: starts after the rest is made
+};
+
+/// The first plan sample outside the workspace box, -1 if none.
+int first_outside(const Trajectory& tool, const sim::Box& box) {
+  if (tool.values.cols() < 3) return -1;
+  for (int k = 0; k < tool.n_samples(); ++k) {
+    if (!box.contains(Eigen::Vector3d(tool.values(k, 0), tool.values(k, 1), tool.values(k, 2)))) return k;
+  }
+  return -1;
 }
 
 std::string sanitize(std::string label) {
@@ -69,6 +154,13 @@ std::string episode_title(const episode::EpisodeResult& r, const episode::Method
          ", " + format_fixed(r.target.y(), 3) + ", " + format_fixed(r.target.z(), 3) + ")";
 }
 
+RenderFormat parse_render_format(const std::string& name) {
+  if (name == "png") return RenderFormat::kPng;
+  if (name == "mp4") return RenderFormat::kMp4;
+  if (name == "both") return RenderFormat::kBoth;
+  throw Error("--render-format '" + io::printable(name) + "': expected png, mp4 or both");
+}
+
 RenderedEpisode render_result(const episode::EpisodeResult& result, const sim::TaskSpec& task,
                               const sim::ModelPtr& model, const sim::Demonstration& demo_at_target,
                               const std::string& title, const std::string& out_dir, const RenderSettings& settings,
@@ -85,8 +177,15 @@ RenderedEpisode render_result(const episode::EpisodeResult& result, const sim::T
   out.dir = out_dir;
   out.camera = settings.camera.empty() ? default_camera(task.name) : settings.camera;
   out.executed = !result.execution.frames.empty();
+  out.fps = settings.fps;
+  out.width = settings.width;
+  out.height = settings.height;
   try {
     if (!(settings.fps > 0.0)) throw Error("render: expected fps > 0, got " + std::to_string(settings.fps));
+    const RenderFormat format = parse_render_format(settings.format);
+    if (settings.frame_scale != "half" && settings.frame_scale != "full") {
+      throw Error("render: frame scale '" + settings.frame_scale + "': expected half or full");
+    }
     std::unique_ptr<sim::EpisodeRenderer> own;
     if (!renderer) {
       own = std::make_unique<sim::EpisodeRenderer>(model, settings.width, settings.height,
@@ -110,38 +209,78 @@ RenderedEpisode render_result(const episode::EpisodeResult& result, const sim::T
     overlay.has_object_final = out.executed;
     overlay.object_final = result.execution.object_final;
     overlay.object_goal_is_target = sim::goal_object_at_target(task.goal);  // seeding: the hole
-    const double duration = result.plan.tool.n_samples() > 1 ? result.plan.tool.duration() : 0.0;
-    const std::vector<sim::StateFrame> frames =
-        out.executed ? result.execution.frames : sim::home_frames(model, duration, settings.fps);
+    std::vector<sim::StateFrame> frames;
+    const episode::TaskPlan& plan = result.plan;
+    const bool has_joints = plan.joints.rows() > 0 && plan.joints.rows() == plan.tool.n_samples() &&
+                            plan.joints.cols() == sim::kRobotJoints - 2;
+    if (out.executed) {
+      frames = result.execution.frames;
+    } else if (has_joints) {
+      // the plan's IK up to its failing sample: workspace the first outside the box, ik and
+      // joint-limit the sample the runner names; the whole plan if there is none
+      int fail = -1;
+      if (result.reason == "workspace") fail = first_outside(plan.tool, task.workspace);
+      else if (result.reason == "ik" || result.reason == "joint-limit") fail = plan.ik_fail_sample;
+      const int last = fail >= 0 ? fail : static_cast<int>(plan.joints.rows()) - 1;
+      frames = sim::plan_frames(model, plan.tool.t, plan.joints, last, settings.fps);
+      overlay.animated = out.animated = true;
+      overlay.failing_sample = fail;
+      if (fail >= 0) out.failing_sample_t = plan.tool.t(fail);
+    } else {
+      frames = sim::home_frames(model, 0.0, settings.fps);  // one still frame
+      overlay.still_note = result.success ? "" : "no plan on the robot (" + result.reason + "): a still frame at home";
+    }
     renderer->set_episode(overlay, frames);
+    const sim::CameraView view =
+        settings.camera.empty() ? renderer->choose_camera(default_camera(task.name)) : sim::CameraView(settings.camera);
+    out.camera = view.label();
 
     fs::create_directories(out_dir);
-    for (const auto& entry : fs::directory_iterator(out_dir)) {  // stale frames of an older render
+    for (const auto& entry : fs::directory_iterator(out_dir)) {  // what an older render left
       const std::string name = entry.path().filename().string();
-      if (name.rfind("frame_", 0) == 0 && entry.path().extension() == ".png") fs::remove(entry.path());
+      if ((name.rfind("frame_", 0) == 0 && entry.path().extension() == ".png") || name == "episode.mp4" ||
+          name == "render.json") {
+        fs::remove(entry.path());
+      }
     }
-    for (int k = 0; k < renderer->n_frames(); ++k) {
-      sim::write_png((fs::path(out_dir) / frame_name(k)).string(), renderer->frame(k, out.camera));
+    const int n = renderer->n_frames();
+    const bool want_mp4 = format != RenderFormat::kPng && n > 1;
+    const bool mp4_possible = want_mp4 && ffmpeg_installed();
+    if (want_mp4 && !mp4_possible) notice_no_ffmpeg(format == RenderFormat::kMp4);
+    out.frames = format != RenderFormat::kMp4 || !mp4_possible;
+    std::string raw;  // rgb24 frames for ffmpeg
+    const std::size_t frame_bytes = static_cast<std::size_t>(settings.width) * settings.height * 3;
+    if (mp4_possible) raw.reserve(frame_bytes * static_cast<std::size_t>(n));
+    {
+      std::optional<FrameWriter> writer;
+      if (out.frames) writer.emplace(out_dir, settings.frame_scale == "half");
+      for (int k = 0; k < n; ++k) {
+        sim::RgbImage image = renderer->frame(k, view);
+        if (mp4_possible) raw.append(reinterpret_cast<const char*>(image.pixels.data()), image.pixels.size());
+        if (writer) writer->push(k, std::move(image));
+      }
+      if (writer) writer->finish();
     }
-    out.n_frames = renderer->n_frames();
+    out.n_frames = n;
     out.keyframes = renderer->keyframes();
     out.contact_sheet = (fs::path(out_dir) / "contact_sheet.png").string();
     io::refuse_symlink(out.contact_sheet);
-    sim::write_png(out.contact_sheet, renderer->contact_sheet(out.camera));
+    sim::write_png(out.contact_sheet, renderer->contact_sheet(view));
 
-    const std::string mp4 = (fs::path(out_dir) / "episode.mp4").string();
-    if (settings.mp4 && out.n_frames > 1) {
-      if (ffmpeg_installed()) {
-        io::refuse_symlink(mp4);
-        // -nostdin: no questions; argv only, no shell
-        const io::ProcessResult ff = io::run_process(
-            {"ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-framerate", std::to_string(settings.fps), "-i",
-             (fs::path(out_dir) / "frame_%04d.png").string(), "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt",
-             "yuv420p", "-c:v", "libx264", mp4});
-        if (ff.exit_code == 0) out.mp4 = mp4;
-        else out.error = "ffmpeg failed on " + out_dir;
+    if (mp4_possible) {
+      const std::string mp4 = (fs::path(out_dir) / "episode.mp4").string();
+      io::refuse_symlink(mp4);
+      // raw frames on stdin; argv only, no shell
+      const io::ProcessResult ff = io::run_process(
+          {"ffmpeg", "-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "rgb24", "-s",
+           std::to_string(settings.width) + "x" + std::to_string(settings.height), "-framerate",
+           format_sig(settings.fps, 10), "-i", "pipe:0", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p",
+           "-c:v", "libx264", "-preset", kX264Preset, "-movflags", "+faststart", mp4},
+          raw);
+      if (ff.exit_code == 0) {
+        out.mp4 = mp4;
       } else {
-        notice_no_ffmpeg();
+        out.error = "ffmpeg failed on " + out_dir + (ff.err.empty() ? "" : ": " + ff.err);
       }
     }
   } catch (const furrow::Error& e) {
@@ -150,6 +289,41 @@ RenderedEpisode render_result(const episode::EpisodeResult& result, const sim::T
     out.error = e.what();
   }
   return out;
+}
+
+std::string render_json(const RenderedEpisode& e) {
+  const auto name_or_null = [](const std::string& path) {
+    return path.empty() || !fs::exists(path) ? nlohmann::json(nullptr)
+                                             : nlohmann::json(fs::path(path).filename().string());
+  };
+  nlohmann::json j;
+  j["title"] = e.title;
+  j["task"] = e.task;
+  j["method"] = e.method;
+  j["session"] = e.session;
+  j["target_id"] = e.target_id;
+  j["seed"] = e.seed;
+  j["success"] = e.success;
+  j["reason"] = e.reason;
+  j["detail"] = e.detail;
+  j["executed"] = e.executed;
+  j["animated"] = e.animated;
+  j["camera"] = e.camera;
+  j["fps"] = e.fps;
+  j["n_frames"] = e.n_frames;
+  j["width"] = e.width;
+  j["height"] = e.height;
+  j["frames"] = e.frames && e.n_frames > 0;
+  j["keyframes"] = e.keyframes;
+  j["contact_sheet"] = name_or_null(e.contact_sheet);
+  j["mp4"] = name_or_null(e.mp4);
+  j["failing_sample_t"] = std::isfinite(e.failing_sample_t) ? nlohmann::json(e.failing_sample_t) : nlohmann::json(nullptr);
+  return j.dump(2) + "\n";
+}
+
+void write_render_json(const RenderedEpisode& e) {
+  if (e.dir.empty() || !fs::is_directory(e.dir)) return;
+  io::write_file_atomically((fs::path(e.dir) / "render.json").string(), render_json(e));
 }
 
 RenderedEpisode render_episode(episode::EpisodeRunner& runner, const sim::TaskSpec& task, const sim::ModelPtr& model,
@@ -193,13 +367,14 @@ void write_render_index(const std::string& renders_dir, const std::vector<Render
   std::ostringstream md;
   md << "# Rendered episodes" << (suite_name.empty() ? "" : ": " + suite_name) << "\n\n"
      << episodes.size() << " episodes, " << failures << " failed. Grouped by task and method, failures first; "
-     << "each contact sheet shows 8-12 keyframes, the segment boundaries among them, and its folder holds every "
-     << "frame.\n\n"
+     << "each contact sheet shows 8-12 keyframes, the segment boundaries among them; each episode links the frames "
+     << "(PNG) and the video (MP4) that were made.\n\n"
      << "Legend: **blue** planned tool path (**red** where it leaves the white workspace box, red spheres where "
      << "it crosses out), **orange** the demonstration at that target, **yellow** the target, **red** spheres "
      << "on the robot the contacts of a collision, the small blue sphere the planned tool position at that "
-     << "time. Episodes that failed before execution (workspace, ik, degenerate) show the robot at home with "
-     << "the plan.\n\n";
+     << "time. Episodes that failed before execution (workspace, ik, joint-limit) show the robot following the "
+     << "IK of the plan up to the failing sample (a large red sphere); those without a plan on the robot "
+     << "(degenerate, method-error) one still frame at home.\n\n";
   for (const std::string& task : tasks) {
     md << "## " << task << "\n\n";
     for (const std::string& method : methods[task]) {
@@ -214,9 +389,16 @@ void write_render_index(const std::string& renders_dir, const std::vector<Render
           md << "Not rendered: " << e->error << "\n\n";
           continue;
         }
-        md << "[frames](" << rel(e->dir) << "/) (" << e->n_frames << ", camera " << e->camera << ")";
-        if (!e->mp4.empty()) md << " · [mp4](" << rel(e->mp4) << ")";
-        md << "\n\n![" << e->title << "](" << rel(e->contact_sheet) << ")\n\n";
+        const bool frames = e->frames && e->n_frames > 0 && fs::exists(fs::path(e->dir) / frame_name(0));
+        const bool mp4 = !e->mp4.empty() && fs::exists(e->mp4);
+        const bool sheet = !e->contact_sheet.empty() && fs::exists(e->contact_sheet);
+        if (frames) md << "[frames](" << rel(e->dir) << "/) (" << e->n_frames << ")";
+        else md << e->n_frames << " frames";
+        if (mp4) md << " · [mp4](" << rel(e->mp4) << ")";
+        md << " · camera " << e->camera;
+        if (e->animated) md << " · not executed: the plan's IK";
+        md << "\n\n";
+        if (sheet) md << "![" << e->title << "](" << rel(e->contact_sheet) << ")\n\n";
       }
     }
   }

@@ -654,6 +654,9 @@ std::string render_selected(const SuiteSpec& suite, const std::vector<detail::Ro
                                            render::episode_dir(o.renders_dir, group, e.spec, e.target, e.seed),
                                            o.render_settings);
       rendered[j].task = group;
+      rendered[j].session = e.session;
+      rendered[j].seed = e.seed;
+      if (rendered[j].error.empty()) render::write_render_json(rendered[j]);
       std::lock_guard<std::mutex> guard(mutex);
       if (rendered[j].no_gl() && !no_gl.exchange(true)) {
         std::fprintf(stderr, "furrow: warning: %s; rendering nothing more (as --render none)\n",

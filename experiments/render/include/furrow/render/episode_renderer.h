@@ -4,11 +4,43 @@
 /// index.md, and `furrow render`.
 ///
 /// Layout (renders_dir = renders/<suite>):
-///   <task>/<method>/<target>/frame_NNNN.png   every 1/fps of simulated time (default 10 fps)
+///   <task>/<method>/<target>/frame_NNNN.png   every 1/fps of simulated time (default 10 fps),
+///                                             --render-format png or both (see Sizes)
 ///   <task>/<method>/<target>/contact_sheet.png 8-12 keyframes incl. the segment boundaries
-///   <task>/<method>/<target>/episode.mp4      when ffmpeg is installed (else a notice, once)
+///   <task>/<method>/<target>/episode.mp4      --render-format mp4 or both, when ffmpeg is
+///                                             installed: H.264, yuv420p, +faststart, every
+///                                             frame at full size
+///   <task>/<method>/<target>/render.json      what was rendered (write_render_json)
 ///   index.md                                  every rendered episode, by task and method,
 ///                                             failures first
+///
+/// --render-format (RenderSettings::format): png (frames and contact sheet), mp4 (contact sheet
+/// and episode.mp4, no frame files), both (the default). Without ffmpeg, mp4 keeps the PNG
+/// frames instead (a notice says so, once per process): frames are never lost silently.
+///
+/// Sizes: the frames are full size (RenderSettings width x height, 640 x 480) in the contact
+/// sheet and in episode.mp4. The PNG frames (the HTML report's scrubber) are written at half
+/// that size (320 x 240, each pixel the mean of a 2 x 2 block, sim::half_size) when
+/// RenderSettings::frame_scale is "half" (the default): measured on the quick suite, full-size
+/// lossless frames are ~4x the bytes and the paper's sample would not fit 400 MB; the full-size
+/// picture of every frame is in the MP4, and the contact sheet keeps full-size detail at the
+/// keyframes. frame_scale "full" keeps full-size frames.
+///
+/// Speed: PNG encoding (zlib level sim::kPngLevel) runs on a writer thread beside the renderer
+/// (a bounded queue of kFrameQueue frames), so encoding overlaps rendering; the bytes are the
+/// same as written in order (each frame is its own file). episode.mp4 is encoded by ffmpeg
+/// from the raw frames kept in memory (640 x 480 x 3 bytes a frame, ~0.9 MB: ~220 MB for a
+/// 24 s episode at 10 fps) through its stdin (argv only, no shell).
+///
+/// Camera: RenderSettings::camera forces a camera. Otherwise an episode with a collision is shown
+/// from the first camera that sees its first contact point and the gripper (sim::
+/// choose_contact_camera: the task's camera "front", the scene's other cameras, then free
+/// cameras around the contact); any other episode from the task's camera.
+///
+/// Episodes that fail before execution (workspace, ik, joint-limit) are animated: the robot
+/// follows the IK of the plan up to the failing sample (workspace: the first sample outside the
+/// box), which is marked. Episodes without joints (degenerate, method-error) are one still
+/// frame at home whose text says why.
 /// <method> is the method's label with '/' as '-' ("conventional-db-9+guard"); <target> is the
 /// target id, with "-seed<S>" appended for a demonstrator seed other than the default.
 ///
@@ -21,6 +53,7 @@
 /// render_episode / render_result: RenderedEpisode::error holds the message and no_gl() says
 /// whether it was the GL. A suite should warn and stop rendering (as --render none).
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -42,8 +75,17 @@ struct RenderSettings {
   double fps = 10.0;             ///< frames per second of simulated time
   int width = 640;               ///< [px], up to the model's offwidth
   int height = 480;              ///< [px], up to the model's offheight
-  bool mp4 = true;               ///< also make episode.mp4 when ffmpeg is installed
+  std::string format = "both";   ///< png | mp4 | both (the file comment)
+  std::string frame_scale = "half";  ///< half | full: the size of the PNG frames (the file comment)
 };
+
+/// The frame queue between the renderer and the PNG writer thread [frames].
+inline constexpr int kFrameQueue = 4;
+
+/// --render-format png | mp4 | both.
+enum class RenderFormat { kPng, kMp4, kBoth };
+/// \throws furrow::Error "--render-format 'x': expected png, mp4 or both".
+RenderFormat parse_render_format(const std::string& name);
 
 /// The camera used when RenderSettings::camera is "": "front" for every task (it shows the
 /// bed, the arm and the workspace box; "side" and "top" are the other presets of the scenes).
@@ -57,12 +99,18 @@ struct RenderedEpisode {
   std::uint64_t seed = io::kDefaultDemoSeed;
   std::string title;
   bool success = false;
-  bool executed = false;         ///< false: the plan failed before execution (frames at home)
+  bool executed = false;         ///< false: the plan failed before execution
+  bool animated = false;         ///< not executed, frames follow the plan's IK up to its failure
   std::string reason, detail;    ///< the episode's outcome (episode_runner.h)
   std::string dir;               ///< the episode's folder
   std::string contact_sheet;     ///< path of contact_sheet.png ("" if not written)
   std::string mp4;               ///< path of episode.mp4 ("" if not made)
-  std::string camera;
+  std::string camera;            ///< label of the camera used: "front", "free az 135 el -20 ..."
+  double fps = 10.0;
+  int width = 0, height = 0;     ///< of the full-size frames (contact sheet tiles at half)
+  bool frames = false;           ///< frame_NNNN.png kept
+  double failing_sample_t = NAN; ///< time of the marked failing sample [s], NaN if none
+  std::string render_json;       ///< path of render.json ("" if not written)
   int n_frames = 0;
   std::vector<int> keyframes;    ///< frame indices on the contact sheet
   std::string gl_renderer;       ///< GL_RENDERER of the context used
@@ -93,6 +141,16 @@ RenderedEpisode render_episode(episode::EpisodeRunner& runner, const sim::TaskSp
                                const sim::Demonstration& demo_at_target, const std::string& title,
                                const std::string& out_dir, const RenderSettings& settings,
                                sim::EpisodeRenderer* renderer = nullptr);
+
+/// The JSON of render.json (keys in the file comment of write_render_json).
+std::string render_json(const RenderedEpisode& e);
+
+/// Writes <e.dir>/render.json atomically (render_result does not: its caller knows the
+/// episode's session and seed; the suite's renders and `furrow render` write it): {"title", "task", "method", "session", "target_id",
+/// "seed", "success", "reason", "detail", "executed", "animated", "camera", "fps", "n_frames",
+/// "width", "height", "frames", "keyframes", "contact_sheet", "mp4", "failing_sample_t"}; file
+/// names relative to the episode folder, null for a file that was not made.
+void write_render_json(const RenderedEpisode& e);
 
 /// "digging | proposed-2+guard | target 12 (0.560, -0.300, 0.500)".
 std::string episode_title(const episode::EpisodeResult& r, const episode::MethodSpec& spec);

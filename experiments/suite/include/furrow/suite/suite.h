@@ -133,6 +133,7 @@ struct RunOptions {
   /// After a whole run: none | failures | sample | all (episode_renderer.h), into renders_dir.
   std::string render = "none";
   std::string renders_dir;
+  /// quality, camera, format (--render-format png | mp4 | both) of the renders
   render::RenderSettings render_settings;
 };
 
