@@ -329,6 +329,93 @@ TEST(RenderCameraTest, CollisionIsShownFromACameraThatSeesTheContactAndTheGrippe
   EXPECT_GT(change_variance(a, b), kMinChangeVariance);
 }
 
+/// dir/results: the quick suite and two rows; ID 1 is seeding, conventional-1 at target 0.
+void write_results(const ScratchDir& dir) {
+  fs::create_directories(dir.file("results"));
+  fs::copy_file(std::string(FURROW_MODEL_DIR) + "/suites/quick.yaml", dir.file("results/suite.yaml"));
+  const std::vector<std::string> header = io::split(episode::csv_header(), ',');
+  const auto row = [&](const std::string& task, const std::string& method, int target) {
+    std::string line;
+    for (const std::string& c : header) {
+      std::string v = "0";
+      if (c == "session") v = "2";
+      if (c == "task") v = task;
+      if (c == "method") v = method;
+      if (c == "demo_seed") v = "1";
+      if (c == "target_id") v = std::to_string(target);
+      if (c == "reason") v = "";
+      line += (line.empty() ? "" : ",") + v;
+    }
+    return line + "\n";
+  };
+  dir.write("results/episodes.csv", episode::csv_header() + "\n" + row("digging", "proposed-2", 12) +
+                                        row("seeding", "conventional-1", 0));
+}
+
+TEST(RenderEpisodeTest, FurrowRenderGivesTheSameBytesAsTheSuite) {
+  ScratchDir dir;
+  Seeding s;
+  episode::EpisodeRunner runner(s.task, s.chain, s.demos, s.model);
+  const RenderedEpisode suite_side =
+      render_episode(runner, s.task, s.model, s.spec, 0, s.demos[0], "", dir.file("a/seeding/conventional-1/0"), small());
+  ASSERT_EQ(suite_side.error, "");
+  write_results(dir);
+  const auto res = run_furrow("render --results " + dir.file("results") + " --episode 1 --out " + dir.file("b") +
+                              " --fps 2 --width 320 --height 240");
+  ASSERT_EQ(res.exit_code, 0) << res.output;
+  const std::string b = dir.file("b/seeding/conventional-1/0");
+  ASSERT_EQ(count_frames(b), suite_side.n_frames);
+  for (int k = 0; k < suite_side.n_frames; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "/frame_%04d.png", k);
+    EXPECT_EQ(read_file(suite_side.dir + name), read_file(b + name)) << name;
+  }
+  EXPECT_EQ(read_file(suite_side.contact_sheet), read_file(b + "/contact_sheet.png"));
+  // furrow render writes render.json (the suite's renders do too)
+  const nlohmann::json j = nlohmann::json::parse(read_file(b + "/render.json"));
+  EXPECT_EQ(j["n_frames"].get<int>(), suite_side.n_frames);
+  EXPECT_EQ(j["camera"], suite_side.camera);
+
+  const auto bad = run_furrow("render --results " + dir.file("results") + " --episode 7");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("no episode 7"), std::string::npos) << bad.output;
+}
+
+TEST(RenderEpisodeTest, WithoutFfmpegTheMp4FormatKeepsTheFramesAndSaysSo) {
+  ScratchDir dir;
+  write_results(dir);
+  // no ffmpeg on this PATH
+  const auto res = furrow::testing::run_command("PATH=/nonexistent " + std::string(FURROW_BIN) + " render --results " +
+                                                dir.file("results") + " --episode 1 --out " + dir.file("b") +
+                                                " --fps 2 --width 320 --height 240 --render-format mp4");
+  ASSERT_EQ(res.exit_code, 0) << res.output;
+  EXPECT_NE(res.output.find("ffmpeg is not installed"), std::string::npos) << res.output;
+  EXPECT_NE(res.output.find("keeps the PNG frames"), std::string::npos) << res.output;
+  const std::string b = dir.file("b/seeding/conventional-1/0");
+  EXPECT_GT(count_frames(b), 1);
+  EXPECT_FALSE(fs::exists(b + "/episode.mp4"));
+  const nlohmann::json j = nlohmann::json::parse(read_file(b + "/render.json"));
+  EXPECT_EQ(j["frames"], true);
+  EXPECT_TRUE(j["mp4"].is_null());
+  EXPECT_EQ(j["n_frames"].get<int>(), count_frames(b));
+}
+
+TEST(RenderEpisodeTest, WithoutGlRenderingReportsAnErrorAndDoesNotThrow) {
+  ScratchDir dir;
+  Seeding s;
+  episode::EpisodeRunner runner(s.task, s.chain, s.demos, s.model);
+  ::setenv("FURROW_GL", "none", 1);
+  RenderedEpisode r;
+  ASSERT_GE(s.target, 0) << "conventional-1 fails no executed seeding episode";
+  EXPECT_NO_THROW(r = render_episode(runner, s.task, s.model, s.spec, s.target, s.demos[size_t(s.target)], "", dir.file("ep"), small()));
+  ::unsetenv("FURROW_GL");
+  EXPECT_TRUE(r.no_gl()) << r.error;
+  EXPECT_EQ(r.reason, s.reason) << "the outcome is kept";
+  EXPECT_EQ(r.n_frames, 0);
+  write_render_index(dir.file("renders"), {r}, "test");
+  EXPECT_NE(read_file(dir.file("renders/index.md")).find("Not rendered: "), std::string::npos);
+}
+
 episode::EpisodeRow policy_row(int session, const std::string& task, const std::string& method, int db_size,
                                bool success, const std::string& reason, bool guard = false) {
   episode::EpisodeRow r;
