@@ -112,6 +112,9 @@ TEST(RenderEpisodeTest, FailedEpisodeGetsItsFramesAndContactSheet) {
     EXPECT_EQ(im.height, 120);
     EXPECT_GT(sim::grey_variance(im), kMinVariance) << name;
   }
+  // the robot moves: the first and a middle frame differ
+  EXPECT_GT(change_variance(sim::read_png(frame_file(out, 0)), sim::read_png(frame_file(out, r.n_frames / 2))),
+            kMinChangeVariance);
   const sim::RgbImage sheet = sim::read_png(r.contact_sheet);
   EXPECT_GT(sim::grey_variance(sheet), kMinVariance);
   EXPECT_GE(static_cast<int>(r.keyframes.size()), sim::kMinKeyframes);
