@@ -34,8 +34,8 @@ namespace furrow::render {
 namespace fs = std::filesystem;
 namespace {
 
-/// x264's speed preset: "veryfast" encodes the quick suite's frames ~3x faster than the default
-/// "medium", and the files stay small (mostly still scenes).
+/// x264's speed preset. Measured on a 431-frame harvesting episode at 640 x 480 (CPU time, file):
+/// medium (x264's default) 2.9 s, 624 KB; veryfast 1.6 s, 597 KB; ultrafast 1.1 s, 2.0 MB.
 constexpr const char* kX264Preset = "veryfast";
 
 std::string frame_name(int k) {
