@@ -42,7 +42,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--target-id", o->target_id, "With --plan: grid target that places the objects (default: middle)");
   cmd->add_option("--target", o->target, "With --plan: target X Y Z [m] instead of --target-id")->expected(3);
   cmd->add_option("--out", o->out,
-                  "Output: with --results the renders root (default renders/<suite>); with --plan the episode "
+                  "Output: with --results the renders root (default DIR/renders, where DIR/index.html looks); with --plan the episode "
                   "folder (default renders/plan/<plan name>)");
   cmd->add_flag("--allow-external", o->allow_external, "With --results: run the program of an external method's row");
   cmd->add_option("--camera", o->settings.camera,

@@ -44,6 +44,15 @@ std::string frame_name(int k) {
   return buf;
 }
 
+/// Removes `path` (if not "") when it goes out of scope, whatever happened.
+struct RemoveOnExit {
+  std::string path;
+  ~RemoveOnExit() {
+    std::error_code ec;
+    if (!path.empty()) fs::remove(path, ec);
+  }
+};
+
 bool ffmpeg_installed() {
   static const bool installed = io::program_installed("ffmpeg");
   return installed;
@@ -238,7 +247,7 @@ RenderedEpisode render_result(const episode::EpisodeResult& result, const sim::T
     fs::create_directories(out_dir);
     for (const auto& entry : fs::directory_iterator(out_dir)) {  // what an older render left
       const std::string name = entry.path().filename().string();
-      if ((name.rfind("frame_", 0) == 0 && entry.path().extension() == ".png") || name == "episode.mp4" ||
+      if ((name.rfind("frame_", 0) == 0 && entry.path().extension() == ".png") || name == "episode.mp4" || name == ".episode.rgb" ||
           name == "render.json") {
         fs::remove(entry.path());
       }
@@ -248,18 +257,26 @@ RenderedEpisode render_result(const episode::EpisodeResult& result, const sim::T
     const bool mp4_possible = want_mp4 && ffmpeg_installed();
     if (want_mp4 && !mp4_possible) notice_no_ffmpeg(format == RenderFormat::kMp4);
     out.frames = format != RenderFormat::kMp4 || !mp4_possible;
-    std::string raw;  // rgb24 frames for ffmpeg
-    const std::size_t frame_bytes = static_cast<std::size_t>(settings.width) * settings.height * 3;
-    if (mp4_possible) raw.reserve(frame_bytes * static_cast<std::size_t>(n));
+    // the full-size rgb24 frames for ffmpeg go to a file of the episode's folder as they are drawn
+    // (memory holds one frame, not the episode's hundreds of MB), removed when done
+    const std::string raw_path = (fs::path(out_dir) / ".episode.rgb").string();
+    const RemoveOnExit remove_raw{mp4_possible ? raw_path : ""};
     {
+      std::ofstream raw;
+      if (mp4_possible) {
+        io::refuse_symlink(raw_path);
+        raw.open(raw_path, std::ios::binary | std::ios::trunc);
+        if (!raw) throw Error(raw_path + ": cannot write the frames for ffmpeg");
+      }
       std::optional<FrameWriter> writer;
       if (out.frames) writer.emplace(out_dir, settings.frame_scale == "half");
       for (int k = 0; k < n; ++k) {
         sim::RgbImage image = renderer->frame(k, view);
-        if (mp4_possible) raw.append(reinterpret_cast<const char*>(image.pixels.data()), image.pixels.size());
+        if (mp4_possible) raw.write(reinterpret_cast<const char*>(image.pixels.data()), std::streamsize(image.pixels.size()));
         if (writer) writer->push(k, std::move(image));
       }
       if (writer) writer->finish();
+      if (mp4_possible && !raw.flush()) throw Error(raw_path + ": cannot write the frames for ffmpeg (disk full?)");
     }
     out.n_frames = n;
     out.keyframes = renderer->keyframes();
@@ -270,13 +287,12 @@ RenderedEpisode render_result(const episode::EpisodeResult& result, const sim::T
     if (mp4_possible) {
       const std::string mp4 = (fs::path(out_dir) / "episode.mp4").string();
       io::refuse_symlink(mp4);
-      // raw frames on stdin; argv only, no shell
+      // argv only, no shell; -nostdin: no questions
       const io::ProcessResult ff = io::run_process(
-          {"ffmpeg", "-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "rgb24", "-s",
+          {"ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "rgb24", "-s",
            std::to_string(settings.width) + "x" + std::to_string(settings.height), "-framerate",
-           format_sig(settings.fps, 10), "-i", "pipe:0", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p",
-           "-c:v", "libx264", "-preset", kX264Preset, "-movflags", "+faststart", mp4},
-          raw);
+           format_sig(settings.fps, 10), "-i", raw_path, "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p",
+           "-c:v", "libx264", "-preset", kX264Preset, "-movflags", "+faststart", mp4});
       if (ff.exit_code == 0) {
         out.mp4 = mp4;
       } else {

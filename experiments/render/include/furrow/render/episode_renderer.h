@@ -1,9 +1,9 @@
 #pragma once
 /// \file episode_renderer.h
-/// Rendered episodes on disk, the render policies of `furrow run --render`, renders/<suite>/
+/// Rendered episodes on disk, the render policies of `furrow run --render`, the renders'
 /// index.md, and `furrow render`.
 ///
-/// Layout (renders_dir = renders/<suite>):
+/// Layout (renders_dir = results/<suite>/renders, where index.html looks):
 ///   <task>/<method>/<target>/frame_NNNN.png   every 1/fps of simulated time (default 10 fps),
 ///                                             --render-format png or both (see Sizes)
 ///   <task>/<method>/<target>/contact_sheet.png 8-12 keyframes incl. the segment boundaries
@@ -29,8 +29,9 @@
 /// Speed: PNG encoding (zlib level sim::kPngLevel) runs on a writer thread beside the renderer
 /// (a bounded queue of kFrameQueue frames), so encoding overlaps rendering; the bytes are the
 /// same as written in order (each frame is its own file). episode.mp4 is encoded by ffmpeg
-/// from the raw frames kept in memory (640 x 480 x 3 bytes a frame, ~0.9 MB: ~220 MB for a
-/// 24 s episode at 10 fps) through its stdin (argv only, no shell).
+/// (argv only, no shell) from the full-size raw frames, written as they are drawn into
+/// `.episode.rgb` in the episode's folder (~0.9 MB a frame on disk, ~220 MB for a 24 s episode
+/// at 10 fps; memory holds one frame) and removed when the MP4 is made or fails.
 ///
 /// Camera: RenderSettings::camera forces a camera. Otherwise an episode with a collision is shown
 /// from the first camera that sees its first contact point and the gripper (sim::
