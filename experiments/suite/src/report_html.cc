@@ -115,6 +115,9 @@ std::string report_html(const SuiteSpec& suite, const std::vector<Row>& rows, co
     << select("reason", "reason")
     << "<label><input type=\"checkbox\" id=\"filter-rendered\"> rendered only</label>\n"
     << "<span><b id=\"count\">0</b> of " << rows.size() << " episodes<span id=\"count-note\"></span></span>\n</div>\n"
+    << "<div class=\"scroll\"><table id=\"episode-table\"><thead><tr><th>id</th><th>session</th><th>task</th>"
+       "<th>method</th><th>seed</th><th>target</th><th>outcome</th><th>reason</th><th>detail</th><th>NPE</th>"
+       "<th>render</th></tr></thead>\n<tbody id=\"episode-rows\"></tbody></table></div>\n"
     << "<div id=\"viewer\" hidden>\n<h3 id=\"viewer-title\"></h3>\n<p class=\"why\" id=\"viewer-why\"></p>\n"
     << "<p class=\"muted\" id=\"viewer-none\">Not rendered: <code>furrow render --results . --episode ID</code> "
        "draws it, then <code>furrow report .</code> adds it here.</p>\n"
@@ -126,10 +129,7 @@ std::string report_html(const SuiteSpec& suite, const std::vector<Row>& rows, co
     << "</div>\n<figure id=\"sheet\"><img id=\"sheet-img\" alt=\"contact sheet\"><figcaption>contact sheet: "
        "keyframes, the segment boundaries and the failure among them. Blue: the plan (red outside the white "
        "workspace box); orange: the demonstration at the target; yellow: the target; red spheres: "
-       "contacts.</figcaption></figure>\n</div>\n</div>\n"
-    << "<div class=\"scroll\"><table id=\"episode-table\"><thead><tr><th>id</th><th>session</th><th>task</th>"
-       "<th>method</th><th>seed</th><th>target</th><th>outcome</th><th>reason</th><th>detail</th><th>NPE</th>"
-       "<th>render</th></tr></thead>\n<tbody id=\"episode-rows\"></tbody></table></div>\n</section>\n"
+       "contacts.</figcaption></figure>\n</div>\n</div>\n</section>\n"
     << "<section id=\"report\">\n" << io::markdown_to_html(report_md) << "</section>\n"
     << "<script type=\"application/json\" id=\"furrow-data\">" << io::json_for_script(data.dump(-1, ' ', false, json::error_handler_t::replace)) << "</script>\n"
     << "<script>\n" << kReportJs << "</script>\n</body>\n</html>\n";

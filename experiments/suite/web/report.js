@@ -100,7 +100,7 @@
       cell(tr, r[col.detail], 'detail');
       cell(tr, number(r[col.npe], 4));
       cell(tr, r[col.render] >= 0 ? 'view' : '');
-      tr.addEventListener('click', () => { show(r[col.id]); writeHash(); });
+      tr.addEventListener('click', () => { show(r[col.id]); writeHash(); $('viewer').scrollIntoView({block: 'nearest'}); });
     }
   }
 
