@@ -18,7 +18,7 @@ namespace {
 using furrow::Trajectory;
 namespace dmp = furrow::dmp;
 
-/// Minimum-jerk trajectory of n_dofs from 0 to 1 in 1 s at 1 kHz.
+/// Minimum-jerk trajectory of n_dofs from 0 to 1 + 0.1 d in 1 s at 1 kHz (as tests/planner/dmp_fit_test.cc).
 Trajectory min_jerk_demo(int n_dofs) {
   const int n = 1001;
   Trajectory demo;
