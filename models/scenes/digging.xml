@@ -91,6 +91,20 @@
     <exclude body1="gripper_link" body2="trowel"/>
     <exclude body1="gripper_right_finger_link" body2="trowel"/>
     <exclude body1="gripper_left_finger_link" body2="trowel"/>
+    <!-- pairs MuJoCo's filter always rejects (both welded to the world): excluded, they cost
+         the broadphase nothing (models/scenes/README.md, What collides) -->
+    <exclude body1="world" body2="bed"/>
+    <exclude body1="world" body2="rack"/>
+    <exclude body1="world" body2="bucket"/>
+    <exclude body1="base_link" body2="bed"/>
+    <exclude body1="base_link" body2="rack"/>
+    <exclude body1="base_link" body2="bucket"/>
+    <exclude body1="torso_fixed_link" body2="bed"/>
+    <exclude body1="torso_fixed_link" body2="rack"/>
+    <exclude body1="torso_fixed_link" body2="bucket"/>
+    <exclude body1="bed" body2="rack"/>
+    <exclude body1="bed" body2="bucket"/>
+    <exclude body1="rack" body2="bucket"/>
   </contact>
 
   <keyframe>

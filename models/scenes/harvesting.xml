@@ -87,6 +87,15 @@
     <exclude body1="gripper_link" body2="fruit"/>
     <exclude body1="gripper_right_finger_link" body2="fruit"/>
     <exclude body1="gripper_left_finger_link" body2="fruit"/>
+    <!-- pairs MuJoCo's filter always rejects (both welded to the world): excluded, they cost
+         the broadphase nothing (models/scenes/README.md, What collides) -->
+    <exclude body1="world" body2="support"/>
+    <exclude body1="world" body2="crate"/>
+    <exclude body1="base_link" body2="support"/>
+    <exclude body1="base_link" body2="crate"/>
+    <exclude body1="torso_fixed_link" body2="support"/>
+    <exclude body1="torso_fixed_link" body2="crate"/>
+    <exclude body1="support" body2="crate"/>
   </contact>
 
   <keyframe>

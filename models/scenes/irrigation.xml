@@ -44,51 +44,55 @@
       <geom name="bed_box" class="wood" type="box" size="0.24 0.26 0.2" pos="0 0 0.2"/>
       <geom name="bed_soil" class="soil" type="box" size="0.235 0.255 0.05" pos="0 0 0.45"/>
       <site name="bed_grid_centre" pos="-0.01 -0.01 0.5" size="0.01" group="4"/>
-      <geom name="sprout_0_0" class="marker" type="capsule" size="0.004 0.012" pos="-0.120 -0.2100 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_0_1" class="marker" type="capsule" size="0.004 0.012" pos="-0.120 -0.1725 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_0_2" class="marker" type="capsule" size="0.004 0.012" pos="-0.120 -0.1350 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_0_3" class="marker" type="capsule" size="0.004 0.012" pos="-0.120 -0.0975 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_0_4" class="marker" type="capsule" size="0.004 0.012" pos="-0.120 -0.0600 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_0_5" class="marker" type="capsule" size="0.004 0.012" pos="-0.120 -0.0225 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_0_6" class="marker" type="capsule" size="0.004 0.012" pos="-0.120 0.0150 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_0_7" class="marker" type="capsule" size="0.004 0.012" pos="-0.120 0.0525 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_0_8" class="marker" type="capsule" size="0.004 0.012" pos="-0.120 0.0900 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_1_0" class="marker" type="capsule" size="0.004 0.012" pos="-0.060 -0.2100 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_1_1" class="marker" type="capsule" size="0.004 0.012" pos="-0.060 -0.1725 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_1_2" class="marker" type="capsule" size="0.004 0.012" pos="-0.060 -0.1350 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_1_3" class="marker" type="capsule" size="0.004 0.012" pos="-0.060 -0.0975 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_1_4" class="marker" type="capsule" size="0.004 0.012" pos="-0.060 -0.0600 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_1_5" class="marker" type="capsule" size="0.004 0.012" pos="-0.060 -0.0225 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_1_6" class="marker" type="capsule" size="0.004 0.012" pos="-0.060 0.0150 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_1_7" class="marker" type="capsule" size="0.004 0.012" pos="-0.060 0.0525 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_1_8" class="marker" type="capsule" size="0.004 0.012" pos="-0.060 0.0900 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_2_0" class="marker" type="capsule" size="0.004 0.012" pos="0.000 -0.2100 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_2_1" class="marker" type="capsule" size="0.004 0.012" pos="0.000 -0.1725 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_2_2" class="marker" type="capsule" size="0.004 0.012" pos="0.000 -0.1350 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_2_3" class="marker" type="capsule" size="0.004 0.012" pos="0.000 -0.0975 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_2_4" class="marker" type="capsule" size="0.004 0.012" pos="0.000 -0.0600 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_2_5" class="marker" type="capsule" size="0.004 0.012" pos="0.000 -0.0225 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_2_6" class="marker" type="capsule" size="0.004 0.012" pos="0.000 0.0150 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_2_7" class="marker" type="capsule" size="0.004 0.012" pos="0.000 0.0525 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_2_8" class="marker" type="capsule" size="0.004 0.012" pos="0.000 0.0900 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_3_0" class="marker" type="capsule" size="0.004 0.012" pos="0.060 -0.2100 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_3_1" class="marker" type="capsule" size="0.004 0.012" pos="0.060 -0.1725 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_3_2" class="marker" type="capsule" size="0.004 0.012" pos="0.060 -0.1350 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_3_3" class="marker" type="capsule" size="0.004 0.012" pos="0.060 -0.0975 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_3_4" class="marker" type="capsule" size="0.004 0.012" pos="0.060 -0.0600 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_3_5" class="marker" type="capsule" size="0.004 0.012" pos="0.060 -0.0225 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_3_6" class="marker" type="capsule" size="0.004 0.012" pos="0.060 0.0150 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_3_7" class="marker" type="capsule" size="0.004 0.012" pos="0.060 0.0525 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_3_8" class="marker" type="capsule" size="0.004 0.012" pos="0.060 0.0900 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_4_0" class="marker" type="capsule" size="0.004 0.012" pos="0.120 -0.2100 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_4_1" class="marker" type="capsule" size="0.004 0.012" pos="0.120 -0.1725 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_4_2" class="marker" type="capsule" size="0.004 0.012" pos="0.120 -0.1350 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_4_3" class="marker" type="capsule" size="0.004 0.012" pos="0.120 -0.0975 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_4_4" class="marker" type="capsule" size="0.004 0.012" pos="0.120 -0.0600 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_4_5" class="marker" type="capsule" size="0.004 0.012" pos="0.120 -0.0225 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_4_6" class="marker" type="capsule" size="0.004 0.012" pos="0.120 0.0150 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_4_7" class="marker" type="capsule" size="0.004 0.012" pos="0.120 0.0525 0.512" rgba="0.3 0.7 0.2 1"/>
-      <geom name="sprout_4_8" class="marker" type="capsule" size="0.004 0.012" pos="0.120 0.0900 0.512" rgba="0.3 0.7 0.2 1"/>
+      <!-- the sprouts collide with nothing: in a body of their own, which the broadphase skips
+           (models/scenes/README.md, What collides) -->
+      <body name="bed_sprouts">
+        <geom name="sprout_0_0" class="marker" type="capsule" size="0.004 0.012" pos="-0.120 -0.2100 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_0_1" class="marker" type="capsule" size="0.004 0.012" pos="-0.120 -0.1725 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_0_2" class="marker" type="capsule" size="0.004 0.012" pos="-0.120 -0.1350 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_0_3" class="marker" type="capsule" size="0.004 0.012" pos="-0.120 -0.0975 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_0_4" class="marker" type="capsule" size="0.004 0.012" pos="-0.120 -0.0600 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_0_5" class="marker" type="capsule" size="0.004 0.012" pos="-0.120 -0.0225 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_0_6" class="marker" type="capsule" size="0.004 0.012" pos="-0.120 0.0150 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_0_7" class="marker" type="capsule" size="0.004 0.012" pos="-0.120 0.0525 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_0_8" class="marker" type="capsule" size="0.004 0.012" pos="-0.120 0.0900 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_1_0" class="marker" type="capsule" size="0.004 0.012" pos="-0.060 -0.2100 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_1_1" class="marker" type="capsule" size="0.004 0.012" pos="-0.060 -0.1725 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_1_2" class="marker" type="capsule" size="0.004 0.012" pos="-0.060 -0.1350 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_1_3" class="marker" type="capsule" size="0.004 0.012" pos="-0.060 -0.0975 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_1_4" class="marker" type="capsule" size="0.004 0.012" pos="-0.060 -0.0600 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_1_5" class="marker" type="capsule" size="0.004 0.012" pos="-0.060 -0.0225 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_1_6" class="marker" type="capsule" size="0.004 0.012" pos="-0.060 0.0150 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_1_7" class="marker" type="capsule" size="0.004 0.012" pos="-0.060 0.0525 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_1_8" class="marker" type="capsule" size="0.004 0.012" pos="-0.060 0.0900 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_2_0" class="marker" type="capsule" size="0.004 0.012" pos="0.000 -0.2100 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_2_1" class="marker" type="capsule" size="0.004 0.012" pos="0.000 -0.1725 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_2_2" class="marker" type="capsule" size="0.004 0.012" pos="0.000 -0.1350 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_2_3" class="marker" type="capsule" size="0.004 0.012" pos="0.000 -0.0975 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_2_4" class="marker" type="capsule" size="0.004 0.012" pos="0.000 -0.0600 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_2_5" class="marker" type="capsule" size="0.004 0.012" pos="0.000 -0.0225 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_2_6" class="marker" type="capsule" size="0.004 0.012" pos="0.000 0.0150 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_2_7" class="marker" type="capsule" size="0.004 0.012" pos="0.000 0.0525 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_2_8" class="marker" type="capsule" size="0.004 0.012" pos="0.000 0.0900 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_3_0" class="marker" type="capsule" size="0.004 0.012" pos="0.060 -0.2100 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_3_1" class="marker" type="capsule" size="0.004 0.012" pos="0.060 -0.1725 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_3_2" class="marker" type="capsule" size="0.004 0.012" pos="0.060 -0.1350 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_3_3" class="marker" type="capsule" size="0.004 0.012" pos="0.060 -0.0975 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_3_4" class="marker" type="capsule" size="0.004 0.012" pos="0.060 -0.0600 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_3_5" class="marker" type="capsule" size="0.004 0.012" pos="0.060 -0.0225 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_3_6" class="marker" type="capsule" size="0.004 0.012" pos="0.060 0.0150 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_3_7" class="marker" type="capsule" size="0.004 0.012" pos="0.060 0.0525 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_3_8" class="marker" type="capsule" size="0.004 0.012" pos="0.060 0.0900 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_4_0" class="marker" type="capsule" size="0.004 0.012" pos="0.120 -0.2100 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_4_1" class="marker" type="capsule" size="0.004 0.012" pos="0.120 -0.1725 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_4_2" class="marker" type="capsule" size="0.004 0.012" pos="0.120 -0.1350 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_4_3" class="marker" type="capsule" size="0.004 0.012" pos="0.120 -0.0975 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_4_4" class="marker" type="capsule" size="0.004 0.012" pos="0.120 -0.0600 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_4_5" class="marker" type="capsule" size="0.004 0.012" pos="0.120 -0.0225 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_4_6" class="marker" type="capsule" size="0.004 0.012" pos="0.120 0.0150 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_4_7" class="marker" type="capsule" size="0.004 0.012" pos="0.120 0.0525 0.512" rgba="0.3 0.7 0.2 1"/>
+        <geom name="sprout_4_8" class="marker" type="capsule" size="0.004 0.012" pos="0.120 0.0900 0.512" rgba="0.3 0.7 0.2 1"/>
+      </body>
     </body>
     <!-- stand for the watering can -->
     <body name="can_stand" pos="0.36 -0.62 0">
@@ -123,6 +127,16 @@
     <exclude body1="gripper_link" body2="watering_can"/>
     <exclude body1="gripper_right_finger_link" body2="watering_can"/>
     <exclude body1="gripper_left_finger_link" body2="watering_can"/>
+    <!-- pairs MuJoCo's filter always rejects (both welded to the world): excluded, they cost
+         the broadphase nothing (models/scenes/README.md, What collides) -->
+    <exclude body1="world" body2="bed"/>
+    <exclude body1="world" body2="bed_sprouts"/>
+    <exclude body1="world" body2="can_stand"/>
+    <exclude body1="base_link" body2="bed"/>
+    <exclude body1="base_link" body2="can_stand"/>
+    <exclude body1="torso_fixed_link" body2="bed"/>
+    <exclude body1="torso_fixed_link" body2="can_stand"/>
+    <exclude body1="bed" body2="can_stand"/>
   </contact>
 
   <keyframe>

@@ -44,31 +44,35 @@
       <geom name="bed_box" class="wood" type="box" size="0.24 0.26 0.2" pos="0 0 0.2"/>
       <geom name="bed_soil" class="soil" type="box" size="0.235 0.255 0.05" pos="0 0 0.45"/>
       <site name="bed_grid_centre" pos="-0.01 -0.01 0.5" size="0.01" group="4"/>
-      <geom name="hole_0" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.120 -0.180 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_1" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.120 -0.120 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_2" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.120 -0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_3" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.120 0.000 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_4" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.120 0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_5" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.060 -0.180 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_6" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.060 -0.120 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_7" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.060 -0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_8" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.060 0.000 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_9" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.060 0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_10" class="marker" type="cylinder" size="0.018 0.0005" pos="0.000 -0.180 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_11" class="marker" type="cylinder" size="0.018 0.0005" pos="0.000 -0.120 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_12" class="marker" type="cylinder" size="0.018 0.0005" pos="0.000 -0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_13" class="marker" type="cylinder" size="0.018 0.0005" pos="0.000 0.000 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_14" class="marker" type="cylinder" size="0.018 0.0005" pos="0.000 0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_15" class="marker" type="cylinder" size="0.018 0.0005" pos="0.060 -0.180 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_16" class="marker" type="cylinder" size="0.018 0.0005" pos="0.060 -0.120 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_17" class="marker" type="cylinder" size="0.018 0.0005" pos="0.060 -0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_18" class="marker" type="cylinder" size="0.018 0.0005" pos="0.060 0.000 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_19" class="marker" type="cylinder" size="0.018 0.0005" pos="0.060 0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_20" class="marker" type="cylinder" size="0.018 0.0005" pos="0.120 -0.180 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_21" class="marker" type="cylinder" size="0.018 0.0005" pos="0.120 -0.120 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_22" class="marker" type="cylinder" size="0.018 0.0005" pos="0.120 -0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_23" class="marker" type="cylinder" size="0.018 0.0005" pos="0.120 0.000 0.5005" rgba="0.12 0.07 0.04 1"/>
-      <geom name="hole_24" class="marker" type="cylinder" size="0.018 0.0005" pos="0.120 0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
+      <!-- the holes collide with nothing: in a body of their own, which the broadphase skips
+           (models/scenes/README.md, What collides) -->
+      <body name="bed_holes">
+        <geom name="hole_0" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.120 -0.180 0.5005" rgba="0.12 0.07 0.04 1"/>
+        <geom name="hole_1" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.120 -0.120 0.5005" rgba="0.12 0.07 0.04 1"/>
+        <geom name="hole_2" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.120 -0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
+        <geom name="hole_3" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.120 0.000 0.5005" rgba="0.12 0.07 0.04 1"/>
+        <geom name="hole_4" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.120 0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
+        <geom name="hole_5" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.060 -0.180 0.5005" rgba="0.12 0.07 0.04 1"/>
+        <geom name="hole_6" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.060 -0.120 0.5005" rgba="0.12 0.07 0.04 1"/>
+        <geom name="hole_7" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.060 -0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
+        <geom name="hole_8" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.060 0.000 0.5005" rgba="0.12 0.07 0.04 1"/>
+        <geom name="hole_9" class="marker" type="cylinder" size="0.018 0.0005" pos="-0.060 0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
+        <geom name="hole_10" class="marker" type="cylinder" size="0.018 0.0005" pos="0.000 -0.180 0.5005" rgba="0.12 0.07 0.04 1"/>
+        <geom name="hole_11" class="marker" type="cylinder" size="0.018 0.0005" pos="0.000 -0.120 0.5005" rgba="0.12 0.07 0.04 1"/>
+        <geom name="hole_12" class="marker" type="cylinder" size="0.018 0.0005" pos="0.000 -0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
+        <geom name="hole_13" class="marker" type="cylinder" size="0.018 0.0005" pos="0.000 0.000 0.5005" rgba="0.12 0.07 0.04 1"/>
+        <geom name="hole_14" class="marker" type="cylinder" size="0.018 0.0005" pos="0.000 0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
+        <geom name="hole_15" class="marker" type="cylinder" size="0.018 0.0005" pos="0.060 -0.180 0.5005" rgba="0.12 0.07 0.04 1"/>
+        <geom name="hole_16" class="marker" type="cylinder" size="0.018 0.0005" pos="0.060 -0.120 0.5005" rgba="0.12 0.07 0.04 1"/>
+        <geom name="hole_17" class="marker" type="cylinder" size="0.018 0.0005" pos="0.060 -0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
+        <geom name="hole_18" class="marker" type="cylinder" size="0.018 0.0005" pos="0.060 0.000 0.5005" rgba="0.12 0.07 0.04 1"/>
+        <geom name="hole_19" class="marker" type="cylinder" size="0.018 0.0005" pos="0.060 0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
+        <geom name="hole_20" class="marker" type="cylinder" size="0.018 0.0005" pos="0.120 -0.180 0.5005" rgba="0.12 0.07 0.04 1"/>
+        <geom name="hole_21" class="marker" type="cylinder" size="0.018 0.0005" pos="0.120 -0.120 0.5005" rgba="0.12 0.07 0.04 1"/>
+        <geom name="hole_22" class="marker" type="cylinder" size="0.018 0.0005" pos="0.120 -0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
+        <geom name="hole_23" class="marker" type="cylinder" size="0.018 0.0005" pos="0.120 0.000 0.5005" rgba="0.12 0.07 0.04 1"/>
+        <geom name="hole_24" class="marker" type="cylinder" size="0.018 0.0005" pos="0.120 0.060 0.5005" rgba="0.12 0.07 0.04 1"/>
+      </body>
     </body>
     <!-- seed tray on a stand: plate with a low rim. 0.18 x 0.20: with the former 0.14 depth
          the rim at y -0.514 lay under the finger pads of the top-down grasp at the seed,
@@ -81,12 +85,16 @@
       <geom name="tray_rim_nx" class="plastic" type="box" size="0.004 0.1 0.01" pos="-0.086 0 0.51" rgba="0.15 0.15 0.15 1"/>
       <geom name="tray_rim_py" class="plastic" type="box" size="0.09 0.004 0.01" pos="0 0.096 0.51" rgba="0.15 0.15 0.15 1"/>
       <geom name="tray_rim_ny" class="plastic" type="box" size="0.09 0.004 0.01" pos="0 -0.096 0.51" rgba="0.15 0.15 0.15 1"/>
-      <geom name="tray_seed_2" class="marker" type="sphere" size="0.008" pos="0.01 0.03 0.508" rgba="0.85 0.75 0.45 1"/>
-      <geom name="tray_seed_3" class="marker" type="sphere" size="0.008" pos="0.04 0.03 0.508" rgba="0.85 0.75 0.45 1"/>
-      <geom name="tray_seed_4" class="marker" type="sphere" size="0.008" pos="-0.05 -0.03 0.508" rgba="0.85 0.75 0.45 1"/>
-      <geom name="tray_seed_5" class="marker" type="sphere" size="0.008" pos="-0.02 -0.03 0.508" rgba="0.85 0.75 0.45 1"/>
-      <geom name="tray_seed_6" class="marker" type="sphere" size="0.008" pos="0.01 -0.03 0.508" rgba="0.85 0.75 0.45 1"/>
-      <geom name="tray_seed_7" class="marker" type="sphere" size="0.008" pos="0.04 -0.03 0.508" rgba="0.85 0.75 0.45 1"/>
+      <!-- the other seeds collide with nothing: in a body of their own, which the broadphase skips
+           (models/scenes/README.md, What collides) -->
+      <body name="tray_seeds">
+        <geom name="tray_seed_2" class="marker" type="sphere" size="0.008" pos="0.01 0.03 0.508" rgba="0.85 0.75 0.45 1"/>
+        <geom name="tray_seed_3" class="marker" type="sphere" size="0.008" pos="0.04 0.03 0.508" rgba="0.85 0.75 0.45 1"/>
+        <geom name="tray_seed_4" class="marker" type="sphere" size="0.008" pos="-0.05 -0.03 0.508" rgba="0.85 0.75 0.45 1"/>
+        <geom name="tray_seed_5" class="marker" type="sphere" size="0.008" pos="-0.02 -0.03 0.508" rgba="0.85 0.75 0.45 1"/>
+        <geom name="tray_seed_6" class="marker" type="sphere" size="0.008" pos="0.01 -0.03 0.508" rgba="0.85 0.75 0.45 1"/>
+        <geom name="tray_seed_7" class="marker" type="sphere" size="0.008" pos="0.04 -0.03 0.508" rgba="0.85 0.75 0.45 1"/>
+      </body>
     </body>
     <!-- the seed to plant (free): a small sphere in the tray. condim 6 with 1 mm rolling
          friction: a seed does not roll on soft soil (with condim 4 a sphere dropped with the
@@ -109,6 +117,17 @@
     <exclude body1="gripper_link" body2="seed"/>
     <exclude body1="gripper_right_finger_link" body2="seed"/>
     <exclude body1="gripper_left_finger_link" body2="seed"/>
+    <!-- pairs MuJoCo's filter always rejects (both welded to the world): excluded, they cost
+         the broadphase nothing (models/scenes/README.md, What collides) -->
+    <exclude body1="world" body2="bed"/>
+    <exclude body1="world" body2="bed_holes"/>
+    <exclude body1="world" body2="seed_tray"/>
+    <exclude body1="world" body2="tray_seeds"/>
+    <exclude body1="base_link" body2="bed"/>
+    <exclude body1="base_link" body2="seed_tray"/>
+    <exclude body1="torso_fixed_link" body2="bed"/>
+    <exclude body1="torso_fixed_link" body2="seed_tray"/>
+    <exclude body1="bed" body2="seed_tray"/>
   </contact>
 
   <keyframe>

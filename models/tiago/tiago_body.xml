@@ -221,6 +221,24 @@
     <exclude body1="arm_5_link" body2="gripper_link"/>
     <exclude body1="arm_6_link" body2="gripper_link"/>
     <exclude body1="gripper_left_finger_link" body2="gripper_right_finger_link"/>
+    <!-- pairs MuJoCo's own filter always rejects (both welded to the world, or parent and child
+         by weld); excluded, the broadphase skips them instead of testing each of their geom pairs,
+         every step. scenes_test checks that no such pair is left out. -->
+    <exclude body1="world" body2="base_link"/>
+    <exclude body1="world" body2="torso_fixed_link"/>
+    <exclude body1="base_link" body2="torso_fixed_link"/>
+    <exclude body1="torso_lift_link" body2="arm_1_link"/>
+    <exclude body1="arm_1_link" body2="arm_2_link"/>
+    <exclude body1="arm_2_link" body2="arm_3_link"/>
+    <exclude body1="arm_3_link" body2="arm_4_link"/>
+    <exclude body1="arm_4_link" body2="arm_5_link"/>
+    <exclude body1="arm_5_link" body2="arm_6_link"/>
+    <exclude body1="arm_6_link" body2="arm_7_link"/>
+    <exclude body1="arm_7_link" body2="gripper_link"/>
+    <exclude body1="arm_7_link" body2="gripper_right_finger_link"/>
+    <exclude body1="arm_7_link" body2="gripper_left_finger_link"/>
+    <exclude body1="gripper_link" body2="gripper_right_finger_link"/>
+    <exclude body1="gripper_link" body2="gripper_left_finger_link"/>
   </contact>
 
   <!-- Position servos: force = kp (ctrl - q) - kv qdot, clamped to PAL's effort. 2.2.2 has no

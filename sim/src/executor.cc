@@ -235,6 +235,7 @@ struct Executor::Impl {
   void set_servo_targets(const Episode& e, double t);
   void apply_stems(const Episode& e);
   bool step(Episode& e, double t);
+  void update_poses(const Episode& e);
   void carry_held_object(Episode& e);
   void record_samples(Episode& e, double t_now);
   void record_frame(Episode& e, bool last);
@@ -339,6 +340,7 @@ ExecutionResult Executor::Impl::run(const JointPlan& plan, const Eigen::Vector3d
     set_servo_targets(e, t);
     apply_stems(e);
     if (!step(e, t)) break;
+    update_poses(e);
     carry_held_object(e);
     record_samples(e, data->time);
     record_frame(e, false);
@@ -534,12 +536,26 @@ bool Executor::Impl::step(Episode& e, double t) {
   return true;
 }
 
-/// Kinematics at the new state, then the held object follows the grasp site (and a fruit pulled
-/// far enough comes off its stem).
+/// After a step, the poses (site_xpos, xpos, ...) at the new state where the carry, a plan sample
+/// or the next event reads them: on about 2 of the 5 steps per 100 Hz sample while the hand is
+/// empty. The other steps only normalise qpos's quaternions in place, as mj_kinematics does first
+/// (MuJoCo 2.2): the state then moves by the same ulp as it always did, and outcomes stay exact.
+/// The goals and stems read qpos, never the poses.
+void Executor::Impl::update_poses(const Episode& e) {
+  const double t = data->time;
+  const bool sample_due = e.next_sample < e.n && t >= e.plan.t(e.next_sample) - 1e-9;
+  const bool event_due = e.next_event < e.events.size() && t >= e.plan.t(e.events[e.next_event].sample) - 1e-9;
+  if (e.held >= 0 || sample_due || event_due) {
+    mj_kinematics(m, data.get());
+  } else {
+    mj_normalizeQuat(m, data->qpos);
+  }
+}
+
+/// The held object follows the grasp site (and a fruit pulled far enough comes off its stem).
 void Executor::Impl::carry_held_object(Episode& e) {
-  mjData* d = data.get();
-  mj_kinematics(m, d);
   if (e.held < 0) return;
+  mjData* d = data.get();
   const auto hu = std::size_t(e.held);
   const Eigen::Vector3d p_site = detail::site_position(d, robot.grasp_site);
   const Eigen::Quaterniond q_site = detail::site_orientation(d, robot.grasp_site);

@@ -1,14 +1,16 @@
 // Every task scene (models/scenes/*.xml) and the bare robot (models/tiago/tiago.xml): loads
-// without a MuJoCo warning, has zero contacts at home, and holds home for 5 s under
-// gravity compensation.
+// without a MuJoCo warning, has zero contacts at home, holds home for 5 s under gravity
+// compensation, and excludes the body pairs MuJoCo's filter always rejects.
 #include <furrow/sim/model.h>
 #include <furrow/sim/robot.h>
 #include <furrow/sim/step.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace furrow::sim {
 namespace {
@@ -94,6 +96,40 @@ TEST_P(SceneTest, HoldsHomeUnderGravityCompensation) {
     EXPECT_FALSE(root_b1 == robot_root || root_b2 == robot_root)
         << "robot contact: " << contact_report(model.get(), data.get());
   }
+}
+
+/// True if `b` holds a geom that can collide (MuJoCo's broadphase leaves other bodies out).
+bool collides(const mjModel* m, int b) {
+  for (int g = m->body_geomadr[b]; g < m->body_geomadr[b] + m->body_geomnum[b]; ++g)
+    if (m->geom_contype[g] || m->geom_conaffinity[g]) return true;
+  return false;
+}
+
+// A body pair whose geom pairs MuJoCo's filter rejects whatever the state (both welded to the
+// same body, the world included, or parent and child by weld) is excluded, so that the broadphase
+// skips it instead of testing each geom pair every step. The world meets every body that has
+// geoms; other pairs only where both bodies collide (mj_broadphase, 2.2).
+TEST_P(SceneTest, ExcludesEveryPairMuJoCosFilterAlwaysRejects) {
+  ModelPtr model = load_model(path());
+  const mjModel* m = model.get();
+  std::vector<int> excluded(m->exclude_signature, m->exclude_signature + m->nexclude);
+  std::string missing;
+  for (int b1 = 0; b1 < m->nbody; ++b1) {
+    for (int b2 = b1 + 1; b2 < m->nbody; ++b2) {
+      const bool tested = b1 == 0 ? m->body_geomnum[0] > 0 && m->body_geomnum[b2] > 0
+                                  : collides(m, b1) && collides(m, b2);
+      const int w1 = m->body_weldid[b1], w2 = m->body_weldid[b2];
+      const bool parent = w1 && w2 &&
+                          (w1 == m->body_weldid[m->body_parentid[w2]] || w2 == m->body_weldid[m->body_parentid[w1]]);
+      const int signature = ((b1 + 1) << 16) + (b2 + 1);
+      if (tested && (w1 == w2 || parent) &&
+          std::find(excluded.begin(), excluded.end(), signature) == excluded.end()) {
+        missing += "  <exclude body1=\"" + object_name(m, mjOBJ_BODY, b1) + "\" body2=\"" +
+                   object_name(m, mjOBJ_BODY, b2) + "\"/>\n";
+      }
+    }
+  }
+  EXPECT_EQ(missing, "") << GetParam() << " lacks:\n" << missing;
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, SceneTest,

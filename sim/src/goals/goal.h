@@ -45,6 +45,8 @@ class Goal {
   /// Forget the last episode.
   virtual void reset(const GoalEpisode& episode) = 0;
   /// After each physics step: `segment` is the plan segment at the new time (-1 after the plan).
+  /// d's qpos and qvel are the new state's; its poses (xpos, site_xpos) may be older (the executor
+  /// refreshes them only where it reads them), so read objects through their qpos (held_objects.h).
   virtual void observe(const mjData* d, int segment) = 0;
   /// The goal at the episode's end.
   virtual GoalVerdict judge(const GoalEnd& end) const = 0;
