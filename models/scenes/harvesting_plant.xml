@@ -138,22 +138,18 @@
         <geom name="pedicel_4" class="pedicel" fromto="-0.106 -0.05616 -0.03 -0.16 -0.03 -0.06"/>
       </body>
       <site name="fruit_4_anchor" pos="-0.16 -0.03 0.98" size="0.008" group="4"/>
-      <!-- the leaves collide with nothing: in a body of their own, which the broadphase skips
-           (models/scenes/README.md, What collides) -->
-      <body name="plant_leaves">
-        <geom name="leaf_0" class="leaf" pos="0.06 0.1 0.45" euler="0.25 0 1"/>
-        <geom name="leaf_1" class="leaf" pos="0.08 -0.09 0.55" euler="0.25 0 -0.9"/>
-        <geom name="leaf_2" class="leaf" pos="0.09 0.06 0.68" euler="-0.2 0 0.5"/>
-        <geom name="leaf_3" class="leaf" pos="0.07 -0.08 0.8" euler="0.2 0 -0.8"/>
-        <geom name="leaf_4" class="leaf" pos="0.09 0.08 0.93" euler="-0.2 0 0.7"/>
-        <geom name="leaf_5" class="leaf" pos="0.06 -0.1 1.02" euler="0.2 0 -1.1"/>
-        <geom name="leaf_6" class="leaf" pos="0.05 0.05 1.12" euler="0.3 0 0.8"/>
-        <!-- leaf_7 hangs 6 cm in front of fruit_0, across the hand's approach (radial from
-             the shoulder): the fingers pass through it at every grasp of fruit_0
-             (tests/sim/plant_test.cc) -->
-        <geom name="leaf_7_petiole" class="leaf" type="capsule" size="0.002" fromto="0 0 0.79 -0.2344 0.01538 0.75"/>
-        <geom name="leaf_7" class="leaf" pos="-0.2344 0.01538 0.72" xyaxes="0.423 0.9061 0 0 0 1"/>
-      </body>
+      <geom name="leaf_0" class="leaf" pos="0.06 0.1 0.45" euler="0.25 0 1"/>
+      <geom name="leaf_1" class="leaf" pos="0.08 -0.09 0.55" euler="0.25 0 -0.9"/>
+      <geom name="leaf_2" class="leaf" pos="0.09 0.06 0.68" euler="-0.2 0 0.5"/>
+      <geom name="leaf_3" class="leaf" pos="0.07 -0.08 0.8" euler="0.2 0 -0.8"/>
+      <geom name="leaf_4" class="leaf" pos="0.09 0.08 0.93" euler="-0.2 0 0.7"/>
+      <geom name="leaf_5" class="leaf" pos="0.06 -0.1 1.02" euler="0.2 0 -1.1"/>
+      <geom name="leaf_6" class="leaf" pos="0.05 0.05 1.12" euler="0.3 0 0.8"/>
+      <!-- leaf_7 hangs 6 cm in front of fruit_0, across the hand's approach (radial from
+           the shoulder): the fingers pass through it at every grasp of fruit_0
+           (tests/sim/plant_test.cc) -->
+      <geom name="leaf_7_petiole" class="leaf" type="capsule" size="0.002" fromto="0 0 0.79 -0.2344 0.01538 0.75"/>
+      <geom name="leaf_7" class="leaf" pos="-0.2344 0.01538 0.72" xyaxes="0.423 0.9061 0 0 0 1"/>
     </body>
     <!-- the five fruits, all alike: r 0.035, 0.1 kg, home = anchor. Each hangs from its pedicel's
          knuckle, 6.5 cm above and 6 cm behind its centre (behind: along the hand's approach,
@@ -225,7 +221,6 @@
     <!-- pairs MuJoCo's filter always rejects (both welded to the world): excluded, they cost
          the broadphase nothing (models/scenes/README.md, What collides) -->
     <exclude body1="world" body2="plant"/>
-    <exclude body1="world" body2="plant_leaves"/>
     <exclude body1="world" body2="crate"/>
     <exclude body1="base_link" body2="plant"/>
     <exclude body1="base_link" body2="crate"/>
