@@ -1,6 +1,7 @@
 #include "furrow/suite/suite.h"
 
 #include <fcntl.h>
+#include <malloc.h>
 #include <mujoco/mujoco.h>
 #include <sys/file.h>
 #include <sys/resource.h>
@@ -556,16 +557,23 @@ class Settings {
   /// cost nothing more. (Session 3 checks its recordings at the fruits, on the plant; the lab's
   /// recordings it plans from are those harvesting checks in the lab.)
   void record(int jobs, bool tty) {
+    // the recordings, once per task and seed: session 3 plans from the lab's recordings of
+    // harvesting, the very ones the lab's setting records (a recording does not see the scene)
     std::vector<std::pair<Setting*, std::uint64_t>> work;
-    size_t total = 0;
+    std::map<std::pair<std::string, std::uint64_t>, size_t> recording_of;  // (task, seed) -> index in recordings
+    std::vector<std::pair<const sim::TaskSpec*, std::uint64_t>> to_record;
     for (auto& [key, s] : settings_) {
       for (const auto& [seed, cache] : s.caches) {
         work.emplace_back(&s, seed);
-        total += size_t(s.task.n_targets());
+        if (recording_of.emplace(std::make_pair(s.task.name, seed), to_record.size()).second) {
+          to_record.emplace_back(&s.task, seed);
+        }
       }
     }
-    std::vector<std::vector<sim::Demonstration>> demos(work.size()), truth(work.size());
-    std::atomic<size_t> next{0};
+    size_t total = 0;
+    for (const auto& [task, seed] : to_record) total += size_t(task->n_targets());
+    std::vector<episode::Demonstrations> recordings(to_record.size());
+    std::vector<std::vector<sim::Demonstration>> truth(work.size());
     std::string failure;
     std::mutex mutex;
     ui::Progress progress("run " + suite_.name + ": recording", total, tty, "demonstrations");
@@ -574,34 +582,56 @@ class Settings {
       progress.episode_done();
     };
     const std::function<void()> on_demo = total >= ui::kShowDemoProgress ? std::function<void()>(recorded) : nullptr;
-    const auto worker = [&]() {
-      for (size_t j = next++; j < work.size(); j = next++) {
-        try {
-          const auto& [s, seed] = work[j];
-          demos[j] = io::record_task_demos(s->task, chain_, seed, on_demo);
-          if (!s->fruits.empty()) truth[j] = episode::plant_truth(s->task, chain_, s->fruits, seed);
-          episode::EpisodeRunner runner(s->task, chain_, demos[j], s->model);
-          runner.share_cache(s->caches.at(seed));
-          const std::vector<sim::Demonstration>& own = s->fruits.empty() ? demos[j] : truth[j];
-          for (int id : s->used.at(seed)) {
-            const sim::Demonstration& d = own[size_t(id)];
-            const Eigen::Vector3d at = s->fruits.empty() ? s->task.target(d.target_id) : s->fruits[size_t(d.target_id)];
-            const episode::EpisodeResult r = runner.run_at(episode::MethodSpec(episode::kReplay), at, d.target_id, d);
-            if (!r.success) throw Error(sim::not_clean(s->task, d, seed, {r.reason, r.detail}, r.execution));
+    const auto in_parallel = [&](size_t n, const std::function<void(size_t)>& item) {
+      std::atomic<size_t> next{0};
+      const auto worker = [&]() {
+        for (size_t j = next++; j < n; j = next++) {
+          try {
+            item(j);
+          } catch (const std::exception& e) {
+            std::lock_guard<std::mutex> guard(mutex);
+            if (failure.empty()) failure = e.what();
           }
-        } catch (const std::exception& e) {
-          std::lock_guard<std::mutex> guard(mutex);
-          if (failure.empty()) failure = e.what();
         }
-      }
+      };
+      std::vector<std::thread> threads;
+      for (int t = 0; t < std::min<int>(jobs, static_cast<int>(n)); ++t) threads.emplace_back(worker);
+      for (std::thread& t : threads) t.join();
+      if (!failure.empty()) throw Error(failure);
     };
-    std::vector<std::thread> threads;
-    for (int t = 0; t < std::min<int>(jobs, static_cast<int>(work.size())); ++t) threads.emplace_back(worker);
-    for (std::thread& t : threads) t.join();
-    if (!failure.empty()) throw Error(failure);
+    in_parallel(to_record.size(), [&](size_t k) {
+      std::vector<sim::Demonstration> demos = io::record_task_demos(*to_record[k].first, chain_, to_record[k].second, on_demo);
+      for (sim::Demonstration& d : demos) d.hand = Trajectory{};  // the demonstrator's intent: no episode reads it
+      recordings[k] = std::make_shared<const std::vector<sim::Demonstration>>(std::move(demos));
+    });
+    // each setting's replays of the recordings its episodes use
+    in_parallel(work.size(), [&](size_t j) {
+      const auto& [s, seed] = work[j];
+      const episode::Demonstrations& demos = recordings[recording_of.at({s->task.name, seed})];
+      if (!s->fruits.empty()) truth[j] = episode::plant_truth(s->task, chain_, s->fruits, seed);
+      episode::EpisodeRunner runner(s->task, chain_, demos, s->model);
+      runner.share_cache(s->caches.at(seed));
+      const std::vector<sim::Demonstration>& own = s->fruits.empty() ? *demos : truth[j];
+      for (int id : s->used.at(seed)) {
+        const sim::Demonstration& d = own[size_t(id)];
+        const Eigen::Vector3d at = s->fruits.empty() ? s->task.target(d.target_id) : s->fruits[size_t(d.target_id)];
+        const episode::EpisodeResult r = runner.run_at(episode::MethodSpec(episode::kReplay), at, d.target_id, d);
+        if (!r.success) throw Error(sim::not_clean(s->task, d, seed, {r.reason, r.detail}, r.execution));
+      }
+    });
     for (size_t j = 0; j < work.size(); ++j) {
-      work[j].first->demos[work[j].second] = std::make_shared<const std::vector<sim::Demonstration>>(std::move(demos[j]));
-      work[j].first->truth[work[j].second] = std::move(truth[j]);
+      const auto& [s, seed] = work[j];
+      s->demos[seed] = recordings[recording_of.at({s->task.name, seed})];
+      s->truth[seed] = std::move(truth[j]);
+    }
+  }
+
+  /// Forgets seed's demonstrations and outcomes, once its episodes are done.
+  void release(std::uint64_t seed) {
+    for (auto& [key, s] : settings_) {
+      s.demos.erase(seed);
+      s.truth.erase(seed);
+      s.caches.erase(seed);
     }
   }
 
@@ -737,6 +767,7 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
   for (long i : todo) settings.prepare(episodes[static_cast<size_t>(i)]);
   const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   settings.record(jobs, o.progress_tty);
+  ::malloc_trim(0);  // the recordings' scratch goes back to the system, not into the peak
 
   std::error_code ec;
   std::filesystem::create_directories(o.out, ec);
@@ -769,14 +800,15 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
   // an episode whose plan another worker is executing right now waits in `deferred` (instead
   // of its worker) until the list is done
   std::deque<long> deferred;
+  std::vector<long> phase;  // the episodes of the demonstrator seed that runs now
   const auto worker = [&]() {
-    std::map<std::tuple<std::string, std::uint64_t, bool>, std::unique_ptr<episode::EpisodeRunner>> runners;
+    std::map<std::pair<std::string, bool>, std::unique_ptr<episode::EpisodeRunner>> runners;  // (task, on the plant)
     try {
       while (!g_interrupted) {
         long i = -1;
         const size_t j = next++;
-        if (j < todo.size()) {
-          i = todo[j];
+        if (j < phase.size()) {
+          i = phase[j];
         } else {
           std::lock_guard<std::mutex> lock(io_mutex);
           if (deferred.empty() || !failure.empty()) break;
@@ -784,10 +816,10 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
           deferred.pop_front();
         }
         const Episode& e = episodes[static_cast<size_t>(i)];
-        auto& runner = runners[{e.task, e.seed, e.session == 3}];
+        auto& runner = runners[{e.task, e.session == 3}];
         if (!runner) runner = settings.runner(e, true);
         const std::optional<episode::EpisodeResult> result =
-            j < todo.size() ? runner->try_run_at(e.spec, settings.target(e), e.target, settings.truth(e))
+            j < phase.size() ? runner->try_run_at(e.spec, settings.target(e), e.target, settings.truth(e))
                             : runner->run_at(e.spec, settings.target(e), e.target, settings.truth(e));
         if (!result) {
           std::lock_guard<std::mutex> lock(io_mutex);
@@ -816,12 +848,23 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
     } catch (const std::exception& ex) {
       std::lock_guard<std::mutex> lock(io_mutex);
       if (failure.empty()) failure = ex.what();
-      next = todo.size();
+      next = phase.size();
     }
   };
-  std::vector<std::thread> threads;
-  for (int t = 0; t < jobs; ++t) threads.emplace_back(worker);
-  for (std::thread& t : threads) t.join();
+  // one seed at a time: its runners (a MuJoCo state each), demonstrations and outcomes go when
+  // its episodes are done (nothing is shared across seeds but the rollouts, so nothing changes)
+  std::map<std::uint64_t, std::vector<long>> by_seed;
+  for (long i : todo) by_seed[episodes[static_cast<size_t>(i)].seed].push_back(i);
+  for (auto& [seed, ids] : by_seed) {
+    phase = std::move(ids);
+    next = 0;
+    std::vector<std::thread> threads;
+    for (int t = 0; t < jobs; ++t) threads.emplace_back(worker);
+    for (std::thread& t : threads) t.join();
+    if (!failure.empty() || g_interrupted) break;
+    settings.release(seed);
+    ::malloc_trim(0);
+  }
   ::close(timings);
   try {
     writer->close();
