@@ -215,6 +215,13 @@ struct Executor::Impl {
     int next_sample = 0;  ///< the next executed-tool sample to record
     double next_frame_t = 0.0;
 
+    /// The next plan event is due at time t [s].
+    bool event_due(double t) const {
+      return next_event < events.size() && t >= plan.t(events[next_event].sample) - 1e-9;
+    }
+    /// The next executed-tool sample is due at time t [s].
+    bool sample_due(double t) const { return next_sample < n && t >= plan.t(next_sample) - 1e-9; }
+
     /// The plan segment at time t [s]; -1 after the plan's end.
     int segment_at(double t) const {
       if (!(t <= interp.duration())) return -1;
@@ -419,7 +426,7 @@ void Executor::Impl::place_objects(Episode& e) {
 
 /// The plan's events whose sample time has come.
 void Executor::Impl::handle_events(Episode& e, double t) {
-  while (e.next_event < e.events.size() && t >= e.plan.t(e.events[e.next_event].sample) - 1e-9) {
+  while (e.event_due(t)) {
     const DemoEvent& ev = e.events[e.next_event++];
     if (ev.name == "grasp" && !e.hand_closed) {
       grasp(e, t);
@@ -542,10 +549,7 @@ bool Executor::Impl::step(Episode& e, double t) {
 /// (MuJoCo 2.2): the state then moves by the same ulp as it always did, and outcomes stay exact.
 /// The goals and stems read qpos, never the poses.
 void Executor::Impl::update_poses(const Episode& e) {
-  const double t = data->time;
-  const bool sample_due = e.next_sample < e.n && t >= e.plan.t(e.next_sample) - 1e-9;
-  const bool event_due = e.next_event < e.events.size() && t >= e.plan.t(e.events[e.next_event].sample) - 1e-9;
-  if (e.held >= 0 || sample_due || event_due) {
+  if (e.held >= 0 || e.sample_due(data->time) || e.event_due(data->time)) {
     mj_kinematics(m, data.get());
   } else {
     mj_normalizeQuat(m, data->qpos);
@@ -571,7 +575,7 @@ void Executor::Impl::carry_held_object(Episode& e) {
 /// The executed tool at every plan sample up to t_now, and the tracking error there.
 void Executor::Impl::record_samples(Episode& e, double t_now) {
   const mjData* d = data.get();
-  while (e.next_sample < e.n && t_now >= e.plan.t(e.next_sample) - 1e-9) {
+  while (e.sample_due(t_now)) {
     const Eigen::Vector3d p = detail::site_position(d, robot.grasp_site);
     const Eigen::Quaterniond q = detail::site_orientation(d, robot.grasp_site);
     e.result.executed_tool.values.row(e.next_sample) << p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z();
