@@ -197,7 +197,9 @@ TEST(CrashSafety, KillNineAtRandomPointsThenResumeGivesTheUninterruptedResult) {
   std::mt19937 rng = make_rng();
   const std::string out = dir.file("killed");
   // kill the first run, then the resumed run, each at a random point (by finished episodes, then
-  // a random delay: during start-up, between episodes or during a journal write)
+  // a random delay: during start-up, between episodes, during a journal write, or while the final
+  // files are written). The first kill must leave episodes to run, so that the resumed run has
+  // work to finish; a first run killed after its last journal line is tried again from scratch.
   long kills = 0;
   for (int round = 0; round < 2; ++round) {
     const long before = journal_episodes(read_file(out + "/journal.csv"));
@@ -206,7 +208,10 @@ TEST(CrashSafety, KillNineAtRandomPointsThenResumeGivesTheUninterruptedResult) {
       const int delay = std::uniform_int_distribution<int>(0, 400)(rng);
       SCOPED_TRACE("round " + std::to_string(round) + ": kill after " + std::to_string(lines) + " lines + " +
                    std::to_string(delay) + " ms");
-      if (run_and_kill(suite, out, /*resume=*/round > 0 || attempt > 0, lines, delay)) {
+      const bool first = round == 0;
+      if (first) fs::remove_all(out);
+      if (run_and_kill(suite, out, /*resume=*/!first, lines, delay) &&
+          !(first && journal_episodes(read_file(out + "/journal.csv")) == kEpisodes)) {
         ++kills;
         break;
       }
@@ -216,9 +221,9 @@ TEST(CrashSafety, KillNineAtRandomPointsThenResumeGivesTheUninterruptedResult) {
     expect_no_partial_final_files(out, ref);
   }
   ASSERT_EQ(kills, 2) << "furrow finished before it could be killed";
-  // a stale lock file (its owner died) must not stop --resume
+  // a stale lock file (its owner died) must not stop --resume; after a kill while the final files
+  // were written (the whole journal kept), the resume runs no episode and writes them
   const long kept = journal_episodes(read_file(out + "/journal.csv"));
-  ASSERT_LT(kept, kEpisodes);
   const auto resumed = run_furrow("run " + suite + " --jobs 2 --resume --out " + out);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   EXPECT_EQ(episodes_run(resumed.output), kEpisodes - kept) << resumed.output;
