@@ -519,6 +519,37 @@ std::string suite_text(const SuiteSpec& suite) {
   return "# " + suite.source + " with demo_seeds from --seed\n" + std::string(out.c_str()) + "\n";
 }
 
+/// Runs item(j, worker) for j in 0..n-1 on up to `jobs` threads (worker: the thread's index).
+/// An item that throws: the error of the first such item (by j, whatever the timing) is thrown
+/// once the threads are done; the items after it are skipped.
+void in_parallel(int jobs, size_t n, const std::function<void(size_t, int)>& item) {
+  std::atomic<size_t> next{0};
+  std::mutex mutex;
+  size_t failed_at = n;
+  std::string failure;
+  const auto worker = [&](int w) {
+    for (size_t j = next++; j < n; j = next++) {
+      {
+        std::lock_guard<std::mutex> guard(mutex);
+        if (j > failed_at) continue;
+      }
+      try {
+        item(j, w);
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> guard(mutex);
+        if (j < failed_at) {
+          failed_at = j;
+          failure = e.what();
+        }
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int t = 0; t < std::min<int>(std::max(1, jobs), static_cast<int>(n)); ++t) threads.emplace_back(worker, t);
+  for (std::thread& t : threads) t.join();
+  if (!failure.empty()) throw Error(failure);
+}
+
 /// What the episodes of a suite share across the workers: per task (and plant) the task, its
 /// scene, and per demonstrator seed the demonstrations and a cache of outcomes (the rollouts'
 /// cache is one for all). Session 3 runs harvesting's demonstrations (recorded in the lab) on
@@ -556,25 +587,14 @@ class Settings {
   /// contact. The replays' outcomes stay in the setting's cache, so the suite's replay episodes
   /// cost nothing more. (Session 3 checks its recordings at the fruits, on the plant; the lab's
   /// recordings it plans from are those harvesting checks in the lab.)
+  ///
+  /// Only the first seed's recordings stay in memory (the seeds are checked last to first);
+  /// hold() records a later seed's again, the same bytes, when its episodes run.
   void record(int jobs, bool tty) {
-    // the recordings, once per task and seed: session 3 plans from the lab's recordings of
-    // harvesting, the very ones the lab's setting records (a recording does not see the scene)
-    std::vector<std::pair<Setting*, std::uint64_t>> work;
-    std::map<std::pair<std::string, std::uint64_t>, size_t> recording_of;  // (task, seed) -> index in recordings
-    std::vector<std::pair<const sim::TaskSpec*, std::uint64_t>> to_record;
-    for (auto& [key, s] : settings_) {
-      for (const auto& [seed, cache] : s.caches) {
-        work.emplace_back(&s, seed);
-        if (recording_of.emplace(std::make_pair(s.task.name, seed), to_record.size()).second) {
-          to_record.emplace_back(&s.task, seed);
-        }
-      }
-    }
     size_t total = 0;
-    for (const auto& [task, seed] : to_record) total += size_t(task->n_targets());
-    std::vector<episode::Demonstrations> recordings(to_record.size());
-    std::vector<std::vector<sim::Demonstration>> truth(work.size());
-    std::string failure;
+    for (std::uint64_t seed : seeds()) {
+      for (const auto& [task, s] : recorders(seed)) total += size_t(s->task.n_targets());
+    }
     std::mutex mutex;
     ui::Progress progress("run " + suite_.name + ": recording", total, tty, "demonstrations");
     const auto recorded = [&] {
@@ -582,57 +602,47 @@ class Settings {
       progress.episode_done();
     };
     const std::function<void()> on_demo = total >= ui::kShowDemoProgress ? std::function<void()>(recorded) : nullptr;
-    const auto in_parallel = [&](size_t n, const std::function<void(size_t)>& item) {
-      std::atomic<size_t> next{0};
-      const auto worker = [&]() {
-        for (size_t j = next++; j < n; j = next++) {
-          try {
-            item(j);
-          } catch (const std::exception& e) {
-            std::lock_guard<std::mutex> guard(mutex);
-            if (failure.empty()) failure = e.what();
-          }
-        }
-      };
-      std::vector<std::thread> threads;
-      for (int t = 0; t < std::min<int>(jobs, static_cast<int>(n)); ++t) threads.emplace_back(worker);
-      for (std::thread& t : threads) t.join();
-      if (!failure.empty()) throw Error(failure);
-    };
-    in_parallel(to_record.size(), [&](size_t k) {
-      std::vector<sim::Demonstration> demos = io::record_task_demos(*to_record[k].first, chain_, to_record[k].second, on_demo);
+    const std::vector<std::uint64_t> all = seeds();
+    for (auto seed = all.rbegin(); seed != all.rend(); ++seed) {
+      hold(*seed, jobs, on_demo);
+      check(*seed, jobs);
+      if (*seed != all.front()) release_recordings(*seed);
+    }
+  }
+
+  /// Makes sure seed's recordings (and session 3's at the fruits) are in memory, recording them
+  /// on `jobs` threads if they are not: once per task, since session 3 plans from the lab's
+  /// recordings of harvesting (a recording does not see the scene).
+  void hold(std::uint64_t seed, int jobs, const std::function<void()>& on_demo = nullptr) {
+    const std::vector<std::pair<std::string, Setting*>> tasks = recorders(seed);
+    std::vector<Setting*> plants;
+    for (auto& [key, s] : settings_) {
+      if (!s.fruits.empty() && s.caches.count(seed) && !s.truth.count(seed)) plants.push_back(&s);
+    }
+    std::vector<episode::Demonstrations> recordings(tasks.size());
+    std::vector<std::vector<sim::Demonstration>> truth(plants.size());
+    in_parallel(jobs, tasks.size() + plants.size(), [&](size_t k, int) {
+      if (k >= tasks.size()) {
+        Setting& s = *plants[k - tasks.size()];
+        truth[k - tasks.size()] = episode::plant_truth(s.task, chain_, s.fruits, seed);
+        return;
+      }
+      std::vector<sim::Demonstration> demos = io::record_task_demos(tasks[k].second->task, chain_, seed, on_demo);
       for (sim::Demonstration& d : demos) d.hand = Trajectory{};  // the demonstrator's intent: no episode reads it
       recordings[k] = std::make_shared<const std::vector<sim::Demonstration>>(std::move(demos));
     });
-    // each setting's replays of the recordings its episodes use
-    in_parallel(work.size(), [&](size_t j) {
-      const auto& [s, seed] = work[j];
-      const episode::Demonstrations& demos = recordings[recording_of.at({s->task.name, seed})];
-      if (!s->fruits.empty()) truth[j] = episode::plant_truth(s->task, chain_, s->fruits, seed);
-      episode::EpisodeRunner runner(s->task, chain_, demos, s->model);
-      runner.share_cache(s->caches.at(seed));
-      const std::vector<sim::Demonstration>& own = s->fruits.empty() ? *demos : truth[j];
-      for (int id : s->used.at(seed)) {
-        const sim::Demonstration& d = own[size_t(id)];
-        const Eigen::Vector3d at = s->fruits.empty() ? s->task.target(d.target_id) : s->fruits[size_t(d.target_id)];
-        const episode::EpisodeResult r = runner.run_at(episode::MethodSpec(episode::kReplay), at, d.target_id, d);
-        if (!r.success) throw Error(sim::not_clean(s->task, d, seed, {r.reason, r.detail}, r.execution));
+    for (size_t k = 0; k < tasks.size(); ++k) {
+      for (auto& [key, s] : settings_) {
+        if (s.task.name == tasks[k].first && s.caches.count(seed)) s.demos[seed] = recordings[k];
       }
-    });
-    for (size_t j = 0; j < work.size(); ++j) {
-      const auto& [s, seed] = work[j];
-      s->demos[seed] = recordings[recording_of.at({s->task.name, seed})];
-      s->truth[seed] = std::move(truth[j]);
     }
+    for (size_t k = 0; k < plants.size(); ++k) plants[k]->truth[seed] = std::move(truth[k]);
   }
 
   /// Forgets seed's demonstrations and outcomes, once its episodes are done.
   void release(std::uint64_t seed) {
-    for (auto& [key, s] : settings_) {
-      s.demos.erase(seed);
-      s.truth.erase(seed);
-      s.caches.erase(seed);
-    }
+    release_recordings(seed);
+    for (auto& [key, s] : settings_) s.caches.erase(seed);
   }
 
   /// A runner for one worker; `share` its cache with the other workers'.
@@ -666,6 +676,51 @@ class Settings {
   };
   const Setting& at(const Episode& e) const { return settings_.at({e.task, e.session == 3}); }
 
+  /// The demonstrator seeds prepared, in the order their episodes run.
+  std::vector<std::uint64_t> seeds() const {
+    std::set<std::uint64_t> all;
+    for (const auto& [key, s] : settings_) {
+      for (const auto& [seed, cache] : s.caches) all.insert(seed);
+    }
+    return {all.begin(), all.end()};
+  }
+  /// The tasks whose recordings of `seed` some setting uses and does not hold, each with one of
+  /// those settings (by task name: session 3 shares the lab's).
+  std::vector<std::pair<std::string, Setting*>> recorders(std::uint64_t seed) {
+    std::map<std::string, Setting*> tasks;
+    for (auto& [key, s] : settings_) {
+      if (s.caches.count(seed) && !s.demos.count(seed)) tasks.emplace(s.task.name, &s);
+    }
+    return {tasks.begin(), tasks.end()};
+  }
+  /// Replays every recording of `seed` the episodes use (see record()), on `jobs` threads.
+  void check(std::uint64_t seed, int jobs) {
+    std::vector<std::pair<Setting*, int>> replays;
+    for (auto& [key, s] : settings_) {
+      if (!s.caches.count(seed)) continue;
+      for (int id : s.used.at(seed)) replays.emplace_back(&s, id);
+    }
+    std::vector<std::map<Setting*, std::unique_ptr<episode::EpisodeRunner>>> runners(size_t(std::max(1, jobs)));
+    in_parallel(jobs, replays.size(), [&](size_t j, int worker) {
+      Setting& s = *replays[j].first;
+      auto& runner = runners[size_t(worker)][&s];
+      if (!runner) {
+        runner = std::make_unique<episode::EpisodeRunner>(s.task, chain_, s.demos.at(seed), s.model);
+        runner->share_cache(s.caches.at(seed));
+      }
+      const sim::Demonstration& d = (s.fruits.empty() ? *s.demos.at(seed) : s.truth.at(seed))[size_t(replays[j].second)];
+      const Eigen::Vector3d at = s.fruits.empty() ? s.task.target(d.target_id) : s.fruits[size_t(d.target_id)];
+      const episode::EpisodeResult r = runner->run_at(episode::MethodSpec(episode::kReplay), at, d.target_id, d);
+      if (!r.success) throw Error(sim::not_clean(s.task, d, seed, {r.reason, r.detail}, r.execution));
+    });
+  }
+  void release_recordings(std::uint64_t seed) {
+    for (auto& [key, s] : settings_) {
+      s.demos.erase(seed);
+      s.truth.erase(seed);
+    }
+  }
+
   const SuiteSpec& suite_;
   const kinematics::Chain& chain_;
   std::map<std::pair<std::string, bool>, Setting> settings_;  // (task, on the plant)
@@ -686,8 +741,13 @@ std::string render_selected(const SuiteSpec& suite, const std::vector<detail::Ro
   }
   const kinematics::Chain chain = io::load_tiago_chain();
   Settings settings(suite, chain);
-  for (const Episode& e : chosen) settings.prepare(e);
+  std::set<std::uint64_t> seeds;
+  for (const Episode& e : chosen) {
+    settings.prepare(e);
+    seeds.insert(e.seed);
+  }
   settings.record(jobs, o.progress_tty);
+  for (std::uint64_t seed : seeds) settings.hold(seed, jobs);  // a few episodes: every seed at once
   std::vector<render::RenderedEpisode> rendered(chosen.size());
   std::atomic<size_t> next{0};
   std::atomic<bool> no_gl{false};
@@ -856,6 +916,7 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
   std::map<std::uint64_t, std::vector<long>> by_seed;
   for (long i : todo) by_seed[episodes[static_cast<size_t>(i)].seed].push_back(i);
   for (auto& [seed, ids] : by_seed) {
+    settings.hold(seed, jobs);
     phase = std::move(ids);
     next = 0;
     std::vector<std::thread> threads;
