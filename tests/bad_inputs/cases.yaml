@@ -182,6 +182,11 @@ cases:
   input: task/unknown_goal_type.yaml
   args: demos --task {in}/task/unknown_goal_type.yaml --out {out}/demos
   expect: ["unknown_goal_type.yaml:45", "key 'goal.type'", "unknown goal type 'seed_in_bed'"]
+- name: task_unknown_fit
+  kind: task
+  setup: ["sed '5a fit: ridge' {models}/tasks/seeding.yaml > {scratch}/t.yaml"]
+  args: demos --task {scratch}/t.yaml --out {out}/demos
+  expect: ["t.yaml:6", "key 'fit'", "expected lwr or ls, got 'ridge'"]
 - name: task_same_boundary_targets
   kind: task
   input: task/same_boundary_targets.yaml
@@ -466,6 +471,10 @@ cases:
   kind: cli
   args: dmp fit {in}/csv/good_near.csv --fit ridge --out {out}/m.json
   expect: ["--fit: expected lwr or ls, got 'ridge'"]
+- name: cli_episode_unknown_fit
+  kind: cli
+  args: episode --task seeding --target-id 0 --fit ridge
+  expect: ["--fit: expected lwr or ls, got 'ridge'"]
 - name: cli_too_few_kernels
   kind: cli
   args: dmp fit {in}/csv/good_near.csv --kernels 1 --out {out}/m.json
@@ -644,6 +653,20 @@ cases:
       methods: [{method: proposed-2}]
   args: run {files}/s.yaml --out {out}/r
   expect: ["s.yaml:1", "key 'suite'", "got 'my suite'"]
+- name: suite_unknown_fit
+  kind: suite
+  input: s.yaml
+  files:
+    s.yaml: |
+      suite: s
+      sessions: [2]
+      tasks: [seeding]
+      demo_seeds: [1]
+      workspace_guard: [false]
+      fit: [ls]
+      methods: [{method: proposed-2}]
+  args: run {files}/s.yaml --out {out}/r
+  expect: ["s.yaml:6", "key 'fit'"]
 - name: inject_unknown_key_with_a_newline
   kind: inject
   input: s.yaml

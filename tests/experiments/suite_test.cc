@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "furrow/io/csv.h"
+#include "furrow/io/task_yaml.h"
 #include "furrow/suite/suite.h"
 
 #include "test_util.h"
@@ -285,6 +286,50 @@ demo_seeds: [1]
 workspace_guard: [false]
 methods: [{method: proposed-2}]
 )", "lies outside the task's workspace box");
+}
+
+// `fit:` in a suite: every task's DMPs fitted by least squares (sim::TaskSpec::fit). An explicit
+// `fit: lwr` runs the default's episodes; `fit: ls` plans other moves, and each of its rows is
+// what `furrow episode --fit ls` gives for that episode on its own (another code path: one
+// episode, its demonstrations recorded there). A task file's `fit:` is read, and the suite's
+// overrides it.
+TEST(Suite, ASuitesFitIsEveryTasksAndMatchesOneEpisodeWithFit) {
+  const ScratchDir dir;
+  const auto rows_of = [&](const std::string& fit) {
+    std::string text = kTinySuite;
+    if (!fit.empty()) text += "fit: " + fit + "\n";
+    const std::string out = dir.file("out-" + (fit.empty() ? std::string("default") : fit));
+    const auto r = run_furrow("run " + dir.write("tiny-" + fit + ".yaml", text) + " --render none --out " + out);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    const bool said = read_file(out + "/report.md").find("fitted by ridge least squares (`fit: ls`)") != std::string::npos;
+    EXPECT_EQ(said, fit == "ls") << "report.md says how the DMPs were fitted";
+    const std::string csv = read_file(out + "/episodes.csv");
+    return io::split(csv.substr(0, csv.empty() ? 0 : csv.size() - 1), '\n');
+  };
+  const std::vector<std::string> lwr = rows_of(""), explicit_lwr = rows_of("lwr"), ls = rows_of("ls");
+  ASSERT_EQ(lwr.size(), 1u + 6u);
+  EXPECT_EQ(explicit_lwr, lwr);
+  ASSERT_EQ(ls.size(), lwr.size());
+  constexpr int kNpe = 13;  // episodes.csv's npe column
+  for (size_t i = 1; i < ls.size(); ++i) {
+    const std::vector<std::string> a = io::split(lwr[i], ','), b = io::split(ls[i], ',');
+    ASSERT_EQ(a[2], b[2]);  // the same episode, in the same order
+    ASSERT_EQ(a[6], b[6]);
+    EXPECT_NE(a[kNpe], b[kNpe]) << "the least-squares fit plans another move: " << ls[i];
+    const auto one = run_furrow("episode --task seeding --method " + b[2] + " --target-id " + b[6] + " --fit ls --json");
+    ASSERT_EQ(one.exit_code, 0) << one.output;
+    EXPECT_EQ(nlohmann::json::parse(one.output).at("npe").get<double>(), std::stod(b[kNpe])) << ls[i];
+  }
+  // the task file's fit, and the suite's over it
+  std::string task = read_file(std::string(FURROW_MODEL_DIR) + "/tasks/seeding.yaml");
+  EXPECT_EQ(io::load_task(dir.write("seeding-lwr.yaml", task)).fit, dmp::FitMethod::kLwr);
+  const std::string ls_task = dir.write("seeding-ls.yaml", task + "fit: ls\n");
+  EXPECT_EQ(io::load_task(ls_task).fit, dmp::FitMethod::kLeastSquares);
+  suite::SuiteSpec spec = suite::load_suite(dir.write("s.yaml", std::string(kTinySuite) + "fit: lwr\n"));
+  spec.tasks = {ls_task};
+  EXPECT_EQ(suite::suite_task(ls_task, spec).fit, dmp::FitMethod::kLwr);
+  spec.fit.reset();
+  EXPECT_EQ(suite::suite_task(ls_task, spec).fit, dmp::FitMethod::kLeastSquares);
 }
 
 void expect_bad_suite(const std::string& yaml, const std::string& fragment) {

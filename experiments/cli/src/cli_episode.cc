@@ -17,7 +17,7 @@ namespace furrow::cli {
 namespace {
 
 struct EpisodeOptions {
-  std::string task, method = "proposed-2", demos, out, plan;
+  std::string task, method = "proposed-2", demos, out, plan, fit;
   int target_id = -1;
   std::vector<double> target;
   int db_size = 0;
@@ -34,6 +34,13 @@ episode::MethodSpec method_spec(const EpisodeOptions& o) {
 std::unique_ptr<episode::EpisodeRunner> make_runner(const EpisodeOptions& o, sim::TaskSpec& task,
                                                     sim::ModelPtr& model, bool plant = false) {
   task = io::load_task_by_name(o.task);
+  if (!o.fit.empty()) {
+    try {
+      task.fit = dmp::parse_fit_method(o.fit);
+    } catch (const Error& e) {
+      throw Error(std::string("--") + e.what());
+    }
+  }
   if (plant && task.name != "harvesting") throw Error("--plant: the plant is harvesting's scene, not " + task.name + "'s");
   if (plant) task = episode::plant_task(task);
   const kinematics::Chain chain = io::load_tiago_chain();
@@ -51,6 +58,7 @@ void add_common(CLI::App* cmd, EpisodeOptions& o) {
   cmd->add_option("--demos", o.demos, "Demonstrations written by `furrow demos` (default: record them now)");
   cmd->add_option("--db-size", o.db_size, "Demos in the database of a method that takes one (default: the method's)");
   cmd->add_flag("--workspace-guard", o.guard, "Clamp the plan into the task's workspace box");
+  cmd->add_option("--fit", o.fit, "lwr | ls: how the DMPs are fitted (default: the task file's fit, else lwr)");
 }
 
 }  // namespace

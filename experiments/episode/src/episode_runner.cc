@@ -284,6 +284,7 @@ struct EpisodeRunner::Impl {
     dmp::DmpConfig config;
     config.formulation = f;
     config.n_basis = n_kernels;
+    config.fit = task.fit;
     std::vector<dmp::DmpParams> moves;
     const sim::Demonstration& d = demos[static_cast<size_t>(id)];
     int a = 0;

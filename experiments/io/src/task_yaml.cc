@@ -157,7 +157,7 @@ sim::TaskSpec load_task(const std::string& path) {
   const YamlReader r(path);
   const YAML::Node& root = r.root();
   r.check_keys(root, "", {"task", "scene", "grid", "boundary_targets", "middle_target", "workspace",
-                          "tolerances", "approach", "poses", "segments", "intended_contacts", "goal", "demonstrator"});
+                          "tolerances", "approach", "poses", "segments", "intended_contacts", "goal", "demonstrator", "fit"});
   sim::TaskSpec t;
   t.source = path;
   t.name = r.name(r.child(root, "", "task"), "task");
@@ -279,7 +279,16 @@ sim::TaskSpec load_task(const std::string& path) {
   }
   read_demonstrator(r, r.child(root, "", "demonstrator"), t.demonstrator);
   t.goal = read_goal(r, r.child(root, "", "goal"), t);
+  if (root["fit"]) t.fit = read_fit(r, root["fit"], "fit");
   return t;
+}
+
+dmp::FitMethod read_fit(const YamlReader& r, const YAML::Node& node, const std::string& key) {
+  const std::string name = r.string(node, key);
+  for (dmp::FitMethod m : {dmp::FitMethod::kLwr, dmp::FitMethod::kLeastSquares}) {
+    if (name == dmp::to_string(m)) return m;
+  }
+  r.fail(node, key, "expected lwr or ls, got '" + printable(name) + "'");
 }
 
 sim::TaskSpec load_task_by_name(const std::string& name_or_path) {

@@ -202,7 +202,7 @@ SuiteSpec load_suite(const std::string& name_or_path) {
   const io::YamlReader r(path);
   const YAML::Node& root = r.root();
   r.check_keys(root, "", {"suite", "sessions", "tasks", "targets", "demo_seeds", "workspace_guard",
-                          "methods", "dbt_minutes_per_demo", "render", "grid"});
+                          "methods", "dbt_minutes_per_demo", "render", "grid", "fit"});
   SuiteSpec s;
   s.source = path;
   if (root["grid"]) {
@@ -222,6 +222,7 @@ SuiteSpec load_suite(const std::string& name_or_path) {
       }
     }
   }
+  if (root["fit"]) s.fit = io::read_fit(r, root["fit"], "fit");
   const int n_targets = s.n_targets();
   s.name = r.name(r.child(root, "", "suite"), "suite");  // results/<suite>, a baseline's file name, plot titles
   for (const auto& kv : root) {
@@ -374,7 +375,9 @@ sim::TaskSpec on_grid(sim::TaskSpec task, const SuiteSpec& suite) {
 }
 
 sim::TaskSpec suite_task(const std::string& name, const SuiteSpec& suite) {
-  return on_grid(io::load_task_by_name(name), suite);
+  sim::TaskSpec task = on_grid(io::load_task_by_name(name), suite);
+  if (suite.fit) task.fit = *suite.fit;
+  return task;
 }
 
 std::vector<Episode> enumerate(const SuiteSpec& suite) {

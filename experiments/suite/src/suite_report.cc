@@ -323,7 +323,11 @@ std::string report_markdown(const SuiteSpec& suite, const json& summary, const s
      << "), " << n_seeds << " simulated demonstrator" << (n_seeds > 1 ? "s" : "") << " (seed" << (n_seeds > 1 ? "s " : " ")
      << seeds << "). Tables show the runs " << shown
      << "; every number, both guard settings and every seed included, is in `summary.json`, every episode in "
-        "`episodes.csv`, timings and the machine in `timings.csv` and `manifest.json`.\n\n"
+        "`episodes.csv`, timings and the machine in `timings.csv` and `manifest.json`."
+     << (suite.fit == dmp::FitMethod::kLeastSquares
+             ? " Every DMP's weights were fitted by ridge least squares (`fit: ls`), not by the paper's Eq. 6."
+             : "")
+     << "\n\n"
      << "**How furrow differs from the paper by construction.** The paper's demonstrations came from one person "
         "guiding a real Tiago; furrow's come from a simulated demonstrator (`sim/demonstrator.h`: minimum-jerk "
         "hand paths, Fitts-law timing, seeded person-to-person jitter, one arm posture carried over the grid), "

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "furrow/planner/dmp.h"
+
 namespace furrow::sim {
 
 /// Axis-aligned box in base_footprint [m].
@@ -115,6 +117,9 @@ struct TaskSpec {
   std::vector<IntendedContact> intended_contacts;
   GoalSpec goal;
   DemonstratorParams demonstrator;
+  /// How the methods fit DMPs to the demonstrations: the task file's `fit:`, which a suite's
+  /// `fit:` overrides (lwr: the paper's Eq. 6; ls: global ridge least squares).
+  dmp::FitMethod fit = dmp::FitMethod::kLwr;
 
   int n_targets() const { return rows * columns; }
   /// Position of target `id` (0 .. n_targets - 1) [m].

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "furrow/io/yaml_reader.h"
 #include "furrow/sim/task.h"
 
 namespace furrow::io {
@@ -19,5 +20,8 @@ sim::TaskSpec load_task(const std::string& path);
 
 /// A task by name (models/tasks/<name>.yaml) or by file path.
 sim::TaskSpec load_task_by_name(const std::string& name_or_path);
+
+/// The `fit:` of a task or suite file at `node`: lwr or ls (dmp::FitMethod).
+dmp::FitMethod read_fit(const YamlReader& r, const YAML::Node& node, const std::string& key);
 
 }  // namespace furrow::io

@@ -43,6 +43,7 @@
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -72,6 +73,7 @@ struct SuiteSpec {
   double dbt_minutes_per_demo = 5.0;     ///< DBT's recording time per demonstration [min]
   std::string render = "none";           ///< none | failures | sample | all (issue 7)
   GridSpec grid;                         ///< the paper's 5 x 5 unless the suite says otherwise
+  std::optional<dmp::FitMethod> fit;     ///< every task's fit (sim::TaskSpec::fit), if given
   nlohmann::json document;               ///< the file's keys but render, normalised (identity)
   int n_targets() const { return grid.rows * grid.columns; }  ///< session 1's largest database
 };
@@ -80,7 +82,7 @@ struct SuiteSpec {
 /// target falls outside the task's workspace box.
 sim::TaskSpec on_grid(sim::TaskSpec task, const SuiteSpec& suite);
 
-/// The task `name` as the suite runs it: its YAML on the suite's grid.
+/// The task `name` as the suite runs it: its YAML on the suite's grid, with the suite's fit.
 sim::TaskSpec suite_task(const std::string& name, const SuiteSpec& suite);
 
 /// A suite by name (models/suites/<name>.yaml) or path. Unknown keys, a missing task, an empty
