@@ -1,5 +1,6 @@
 #include "furrow/planner/dmp.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <unsupported/Eigen/MatrixFunctions>
@@ -37,6 +38,7 @@ using MatrixMap = Eigen::Map<Eigen::MatrixXd>;
 struct FitWorkspace {
   Eigen::VectorXd x, psi, phi, f, f_o, yd, ydd, omega, numerator, denominator, gram, rhs;
   Eigen::VectorXi first, last;  // active kernels of each sample: first..last (inclusive)
+  Eigen::VectorXi from, to;     // least squares: the samples where each kernel is active (inclusive)
   std::vector<Eigen::Quaterniond> q;
   std::vector<Eigen::Vector3d> e_o;
   int n_basis = 0, n_samples = 0;
@@ -107,23 +109,38 @@ void lwr(FitWorkspace& ws, const MatrixMap& f_target, Eigen::Ref<Eigen::MatrixXd
   }
 }
 
-/// Phi (n_basis x n_samples, transposed) and the Cholesky factor L of Phi^T Phi + lambda I
-/// (lower triangle of ws.gram), lambda = ridge * trace / n_basis. Once per fit: every DoF and
-/// the orientation share it.
+/// Phi (n_samples x n_basis) and the Cholesky factor L of Phi^T Phi + lambda I (lower triangle
+/// of ws.gram), lambda = ridge * trace / n_basis. Once per fit: every DoF and the orientation
+/// share it. Each kernel is active on one range of samples (ws.from..ws.to), so every entry of
+/// Phi^T Phi and Phi^T f is one long dot product over the overlap of two such ranges.
 void factor_normal_matrix(FitWorkspace& ws, double ridge) {
-  const int nb = ws.n_basis;
-  const MatrixMap psi = FitWorkspace::view(ws.psi, nb, ws.n_samples);
-  MatrixMap phi = FitWorkspace::view(ws.phi, nb, ws.n_samples);
+  const int nb = ws.n_basis, ns = ws.n_samples;
+  const MatrixMap psi = FitWorkspace::view(ws.psi, nb, ns);
+  MatrixMap phi = FitWorkspace::view(ws.phi, ns, nb);
   MatrixMap gram = FitWorkspace::view(ws.gram, nb, nb);
-  gram.setZero();
-  for (int k = 0; k < ws.n_samples; ++k) {
+  FitWorkspace::reserve(ws.from, nb);
+  FitWorkspace::reserve(ws.to, nb);
+  ws.from.head(nb).setConstant(ns);
+  ws.to.head(nb).setConstant(-1);
+  for (int k = 0; k < ns; ++k) {
+    for (int i = ws.first(k); i <= ws.last(k); ++i) {
+      ws.from(i) = std::min(ws.from(i), k);
+      ws.to(i) = k;
+    }
+  }
+  for (int i = 0; i < nb; ++i) {
+    if (ws.to(i) >= ws.from(i)) phi.col(i).segment(ws.from(i), ws.to(i) - ws.from(i) + 1).setZero();
+  }
+  for (int k = 0; k < ns; ++k) {
     const int lo = ws.first(k), hi = ws.last(k);
     if (hi < lo) continue;
     const double scale = ws.x(k) / psi.col(k).segment(lo, hi - lo + 1).sum();
-    for (int i = lo; i <= hi; ++i) phi(i, k) = psi(i, k) * scale;
-    // rank-one update of the lower triangle
-    for (int j = lo; j <= hi; ++j) {
-      gram.col(j).segment(j, hi - j + 1) += phi(j, k) * phi.col(k).segment(j, hi - j + 1);
+    for (int i = lo; i <= hi; ++i) phi(k, i) = psi(i, k) * scale;
+  }
+  for (int j = 0; j < nb; ++j) {
+    for (int i = j; i < nb; ++i) {
+      const int a = std::max(ws.from(i), ws.from(j)), b = std::min(ws.to(i), ws.to(j));
+      gram(i, j) = b < a ? 0.0 : phi.col(i).segment(a, b - a + 1).dot(phi.col(j).segment(a, b - a + 1));
     }
   }
   const double lambda = ridge * gram.diagonal().sum() / nb;
@@ -152,14 +169,14 @@ void least_squares(FitWorkspace& ws, const MatrixMap& f_target, double ridge,
                    Eigen::Ref<Eigen::MatrixXd> weights) {
   const int nb = ws.n_basis, n_dofs = static_cast<int>(f_target.cols());
   if (!ws.factored) factor_normal_matrix(ws, ridge);
-  const MatrixMap phi = FitWorkspace::view(ws.phi, nb, ws.n_samples);
+  const MatrixMap phi = FitWorkspace::view(ws.phi, ws.n_samples, nb);
   const MatrixMap chol = FitWorkspace::view(ws.gram, nb, nb);
   MatrixMap rhs = FitWorkspace::view(ws.rhs, nb, n_dofs);
-  rhs.setZero();
-  for (int k = 0; k < ws.n_samples; ++k) {
-    const int lo = ws.first(k), len = ws.last(k) - lo + 1;
-    if (len <= 0) continue;
-    for (int d = 0; d < n_dofs; ++d) rhs.col(d).segment(lo, len) += f_target(k, d) * phi.col(k).segment(lo, len);
+  for (int i = 0; i < nb; ++i) {
+    const int a = ws.from(i), len = ws.to(i) - a + 1;
+    for (int d = 0; d < n_dofs; ++d) {
+      rhs(i, d) = len <= 0 ? 0.0 : phi.col(i).segment(a, len).dot(f_target.col(d).segment(a, len));
+    }
   }
   for (int d = 0; d < n_dofs; ++d) {
     auto b = rhs.col(d);
