@@ -53,6 +53,28 @@ TEST(Suite, EpisodesCsvIsTheSameForOneAndTwoJobsAndForThreeShardsMerged) {
   EXPECT_EQ(read_file(dir.file("merged/episodes.csv")), one);
 }
 
+// Only the first demonstrator's recordings stay in memory while the suite runs; a later one's
+// are recorded again when its episodes start. Its rows must be those of a run of it alone.
+TEST(Suite, ALaterDemonstratorsRowsAreThoseOfARunOfItAlone) {
+  const ScratchDir dir;
+  std::string two = kTinySuite;
+  two.replace(two.find("demo_seeds: [1]"), 15, "demo_seeds: [1, 2]");
+  std::string alone = kTinySuite;
+  alone.replace(alone.find("demo_seeds: [1]"), 15, "demo_seeds: [2]");
+  ASSERT_EQ(run_furrow("run " + dir.write("two.yaml", two) + " --render none --out " + dir.file("two")).exit_code, 0);
+  ASSERT_EQ(run_furrow("run " + dir.write("alone.yaml", alone) + " --render none --out " + dir.file("alone")).exit_code, 0);
+  const auto rows_of_seed_two = [](const std::string& csv) {
+    std::string rows;
+    for (const std::string& line : io::split(csv, '\n')) {
+      if (!line.empty() && io::split(line, ',')[5] == "2") rows += line + "\n";
+    }
+    return rows;
+  };
+  const std::string expected = rows_of_seed_two(read_file(dir.file("alone/episodes.csv")));
+  EXPECT_EQ(std::count(expected.begin(), expected.end(), '\n'), 6);
+  EXPECT_EQ(rows_of_seed_two(read_file(dir.file("two/episodes.csv"))), expected);
+}
+
 TEST(Suite, AnInterruptedRunResumesToTheSameResult) {
   const ScratchDir dir;
   const std::string suite = dir.write("tiny.yaml", kTinySuite);

@@ -703,11 +703,13 @@ class Settings {
       if (!s.caches.count(seed)) continue;
       for (int id : s.used.at(seed)) replays.emplace_back(&s, id);
     }
-    std::vector<std::map<Setting*, std::unique_ptr<episode::EpisodeRunner>>> runners(size_t(std::max(1, jobs)));
+    // one runner (a MuJoCo state) per worker, for the setting it replays now
+    std::vector<std::pair<Setting*, std::unique_ptr<episode::EpisodeRunner>>> runners(size_t(std::max(1, jobs)));
     in_parallel(jobs, replays.size(), [&](size_t j, int worker) {
       Setting& s = *replays[j].first;
-      auto& runner = runners[size_t(worker)][&s];
-      if (!runner) {
+      auto& [of, runner] = runners[size_t(worker)];
+      if (of != &s) {
+        of = &s;
         runner = std::make_unique<episode::EpisodeRunner>(s.task, chain_, s.demos.at(seed), s.model);
         runner->share_cache(s.caches.at(seed));
       }
