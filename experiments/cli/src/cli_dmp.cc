@@ -106,11 +106,7 @@ struct FitOptions {
 void run_fit(const FitOptions& o) {
   dmp::DmpConfig config;
   config.formulation = dmp::parse_formulation(o.formulation);
-  try {
-    config.fit = dmp::parse_fit_method(o.fit);
-  } catch (const Error& e) {
-    throw Error(std::string("--") + e.what());
-  }
+  config.fit = fit_option(o.fit);
   config.n_basis = o.kernels;
   check_kernels(o.kernels);
   io::refuse_overwriting_input(o.out, {o.demo}, "--out");
@@ -213,6 +209,14 @@ void run_generalize(const GeneralizeOptions& o) {
 }
 
 }  // namespace
+
+dmp::FitMethod fit_option(const std::string& value) {
+  try {
+    return dmp::parse_fit_method(value);
+  } catch (const Error& e) {
+    throw Error(std::string("--") + e.what());
+  }
+}
 
 void warn(const std::string& text) { std::fprintf(stderr, "furrow: warning: %s\n", text.c_str()); }
 

@@ -34,13 +34,7 @@ episode::MethodSpec method_spec(const EpisodeOptions& o) {
 std::unique_ptr<episode::EpisodeRunner> make_runner(const EpisodeOptions& o, sim::TaskSpec& task,
                                                     sim::ModelPtr& model, bool plant = false) {
   task = io::load_task_by_name(o.task);
-  if (!o.fit.empty()) {
-    try {
-      task.fit = dmp::parse_fit_method(o.fit);
-    } catch (const Error& e) {
-      throw Error(std::string("--") + e.what());
-    }
-  }
+  if (!o.fit.empty()) task.fit = fit_option(o.fit);
   if (plant && task.name != "harvesting") throw Error("--plant: the plant is harvesting's scene, not " + task.name + "'s");
   if (plant) task = episode::plant_task(task);
   const kinematics::Chain chain = io::load_tiago_chain();

@@ -285,10 +285,11 @@ sim::TaskSpec load_task(const std::string& path) {
 
 dmp::FitMethod read_fit(const YamlReader& r, const YAML::Node& node, const std::string& key) {
   const std::string name = r.string(node, key);
-  for (dmp::FitMethod m : {dmp::FitMethod::kLwr, dmp::FitMethod::kLeastSquares}) {
-    if (name == dmp::to_string(m)) return m;
+  try {
+    return dmp::parse_fit_method(name);
+  } catch (const Error&) {
+    r.fail(node, key, "expected lwr or ls, got '" + printable(name) + "'");
   }
-  r.fail(node, key, "expected lwr or ls, got '" + printable(name) + "'");
 }
 
 sim::TaskSpec load_task_by_name(const std::string& name_or_path) {

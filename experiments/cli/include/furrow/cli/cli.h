@@ -6,10 +6,14 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+#include "furrow/planner/dmp.h"
+
 namespace furrow::cli {
 
 /// `furrow dmp fit|rollout|generalize`: DMPs on the user's own CSV data.
 void add_dmp_commands(CLI::App& app);
+/// The value of a `--fit` option (lwr or ls); throws furrow::Error naming --fit.
+dmp::FitMethod fit_option(const std::string& value);
 
 /// `furrow scene render`: a task scene at home, as a PNG.
 void add_scene_commands(CLI::App& app);
