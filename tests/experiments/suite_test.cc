@@ -53,6 +53,32 @@ TEST(Suite, EpisodesCsvIsTheSameForOneAndTwoJobsAndForThreeShardsMerged) {
   EXPECT_EQ(read_file(dir.file("merged/episodes.csv")), one);
 }
 
+// A recording with a replay episode is checked (replayed) once over the shards: by the shard
+// that runs the replay. Here the 6 episodes are replay then proposed-2 at targets 0, 12, 24
+// (proposed-2 plans from 0 and 24): unshared, the shards would replay 2 + 2 + 3 recordings.
+TEST(Suite, ShardsReplayEachRecordingOnceAsOneRunDoes) {
+  const ScratchDir dir;
+  std::string text = kTinySuite;
+  text.replace(text.find("  - {method: conventional-1}"), 28, "  - {method: replay}");
+  const std::string suite = dir.write("replay.yaml", text);
+  const auto checked = [&](const std::string& out) {
+    return nlohmann::json::parse(read_file(out + "/manifest.json")).at("recordings_checked").get<int>();
+  };
+  ASSERT_EQ(run_furrow("run " + suite + " --out " + dir.file("whole")).exit_code, 0);
+  EXPECT_EQ(checked(dir.file("whole")), 3);
+  int over_shards = 0;
+  std::string shards;
+  for (int i = 1; i <= 3; ++i) {
+    const std::string out = dir.file("s" + std::to_string(i));
+    ASSERT_EQ(run_furrow("run " + suite + " --shard " + std::to_string(i) + "/3 --out " + out).exit_code, 0);
+    over_shards += checked(out);
+    shards += " " + out;
+  }
+  EXPECT_EQ(over_shards, 3);
+  ASSERT_EQ(run_furrow("merge" + shards + " --out " + dir.file("merged")).exit_code, 0);
+  EXPECT_EQ(read_file(dir.file("merged/episodes.csv")), read_file(dir.file("whole/episodes.csv")));
+}
+
 // Only the first demonstrator's recordings stay in memory while the suite runs; a later one's
 // are recorded again when its episodes start. Its rows must be those of a run of it alone.
 TEST(Suite, ALaterDemonstratorsRowsAreThoseOfARunOfItAlone) {

@@ -27,6 +27,7 @@
 #include <set>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 #include "furrow/io/csv.h"
 #include "furrow/io/demos.h"
@@ -85,6 +86,7 @@ void write_manifest(const SuiteSpec& suite, const Fingerprint& fp, const RunOpti
   m["gl_renderer"] = gl;
   m["render_policy"] = o.render;
   m["episodes_run"] = stats.ran;
+  m["recordings_checked"] = stats.checked;
   m["wall_time_s"] = stats.wall_s;  // the episodes and the results, without rendering
   m["render_time_s"] = stats.render_s;
   m["episodes_per_second"] = stats.wall_s > 0.0 ? stats.ran / stats.wall_s : 0.0;
@@ -553,6 +555,9 @@ void in_parallel(int jobs, size_t n, const std::function<void(size_t, int)>& ite
   if (!failure.empty()) throw Error(failure);
 }
 
+/// One demonstrator's recording at one target: (task, on the plant, seed, target).
+using Recording = std::tuple<std::string, bool, std::uint64_t, int>;
+
 /// What the episodes of a suite share across the workers: per task (and plant) the task, its
 /// scene, and per demonstrator seed the demonstrations and a cache of outcomes (the rollouts'
 /// cache is one for all). Session 3 runs harvesting's demonstrations (recorded in the lab) on
@@ -583,9 +588,15 @@ class Settings {
     }
   }
 
+  /// Leaves the check of the recording at episode e's target (a replay episode) to the shard
+  /// that runs it (see run()).
+  void check_elsewhere(const Episode& e) { elsewhere_.insert({e.task, e.session == 3, e.seed, e.target}); }
+  /// The recordings replayed by record() so far.
+  int checked() const { return checked_; }
+
   /// Records the demonstrations of every setting and seed prepared, on `jobs` threads (showing
   /// progress when they are many; `tty`: stderr is a terminal), and checks that each the episodes
-  /// use is clean: its replay (the target's own joints, executed as they are, judged as any
+  /// use (but those left to another shard, check_elsewhere()) is clean: its replay (the target's own joints, executed as they are, judged as any
   /// episode) succeeds; one that does not is an error naming the task, target, segment and
   /// contact. The replays' outcomes stay in the setting's cache, so the suite's replay episodes
   /// cost nothing more. (Session 3 checks its recordings at the fruits, on the plant; the lab's
@@ -701,8 +712,11 @@ class Settings {
     std::vector<std::pair<Setting*, int>> replays;
     for (auto& [key, s] : settings_) {
       if (!s.caches.count(seed)) continue;
-      for (int id : s.used.at(seed)) replays.emplace_back(&s, id);
+      for (int id : s.used.at(seed)) {
+        if (!elsewhere_.count({key.first, key.second, seed, id})) replays.emplace_back(&s, id);
+      }
     }
+    checked_ += static_cast<int>(replays.size());
     // one runner (a MuJoCo state) per worker, for the setting it replays now
     std::vector<std::pair<Setting*, std::unique_ptr<episode::EpisodeRunner>>> runners(size_t(std::max(1, jobs)));
     in_parallel(jobs, replays.size(), [&](size_t j, int worker) {
@@ -730,6 +744,8 @@ class Settings {
   const kinematics::Chain& chain_;
   std::map<std::pair<std::string, bool>, Setting> settings_;  // (task, on the plant)
   std::shared_ptr<episode::EpisodeCache> first_cache_;        // whose rollouts every setting shares
+  std::set<Recording> elsewhere_;  // check_elsewhere()
+  int checked_ = 0;
 };
 
 /// Renders the episodes the policy selects from a whole suite's rows (in the suite's order),
@@ -830,9 +846,21 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
   const kinematics::Chain chain = io::load_tiago_chain();
   Settings settings(suite, chain);
   for (long i : todo) settings.prepare(episodes[static_cast<size_t>(i)]);
+  // Shards check each recording once where they can: one with a replay episode (the same
+  // replay as its check) is checked by the shard that runs its first replay episode, and not by
+  // the other shards that use it. A shard alone is no result: the merge needs every shard, so
+  // merged results stand on checked recordings only.
+  std::set<Recording> replayed;
+  for (long i = 0; i < n; ++i) {
+    const Episode& e = episodes[static_cast<size_t>(i)];
+    if (e.spec.method != episode::kReplay || !replayed.insert({e.task, e.session == 3, e.seed, e.target}).second) continue;
+    if (i < first || i >= last) settings.check_elsewhere(e);
+  }
   const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   settings.record(jobs, o.progress_tty);
   ::malloc_trim(0);  // the recordings' scratch goes back to the system, not into the peak
+  RunStats stats;
+  stats.checked = settings.checked();
 
   std::error_code ec;
   std::filesystem::create_directories(o.out, ec);
@@ -857,7 +885,6 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
   std::mutex io_mutex;
   std::set<std::string> method_errors;  // methods whose first method-error was said (under io_mutex)
   std::atomic<size_t> next{0};
-  RunStats stats;
   std::string failure;
   ui::Progress progress("run " + suite.name, todo.size(), o.progress_tty);
   g_interrupted = 0;
