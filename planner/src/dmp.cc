@@ -36,7 +36,7 @@ using MatrixMap = Eigen::Map<Eigen::MatrixXd>;
 /// hand-written loop over the active kernels: Eigen's matrix-matrix products allocate their
 /// blocking buffers on the heap.
 struct FitWorkspace {
-  Eigen::VectorXd x, psi, phi, f, f_o, yd, ydd, omega, numerator, denominator, gram, rhs;
+  Eigen::VectorXd x, psi, phi, f, f_o, yd, ydd, omega, numerator, denominator, gram, rhs, reach;
   Eigen::VectorXi first, last;  // active kernels of each sample: first..last (inclusive)
   Eigen::VectorXi from, to;     // least squares: the samples where each kernel is active (inclusive)
   std::vector<Eigen::Quaterniond> q;
@@ -62,10 +62,18 @@ struct FitWorkspace {
     MatrixMap a = view(psi, n_basis, n_samples);
     reserve(first, n_samples);
     reserve(last, n_samples);
+    // |x - c| past w sqrt(2 kNegligibleExponent) (1 + 1e-6) puts the exponent past the threshold
+    // whatever the rounding (a few ulp): no need to divide to know. The rest are exactly as before.
+    MatrixMap far = view(reach, n_basis, 1);
+    far.col(0) = basis.widths * (std::sqrt(2.0 * kNegligibleExponent) * (1.0 + 1e-6));
     for (int k = 0; k < n_samples; ++k) {
       int lo = n_basis, hi = -1;
       for (int i = 0; i < n_basis; ++i) {
         const double d = x(k) - basis.centers(i);
+        if (std::abs(d) > far(i, 0)) {
+          a(i, k) = 0.0;
+          continue;
+        }
         const double e = d * d / (2.0 * basis.widths(i) * basis.widths(i));
         if (e <= kNegligibleExponent) {
           a(i, k) = std::exp(-e);
