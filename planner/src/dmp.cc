@@ -64,13 +64,13 @@ struct FitWorkspace {
     reserve(last, n_samples);
     // |x - c| past w sqrt(2 kNegligibleExponent) (1 + 1e-6) puts the exponent past the threshold
     // whatever the rounding (a few ulp): no need to divide to know. The rest are exactly as before.
-    MatrixMap far = view(reach, n_basis, 1);
-    far.col(0) = basis.widths * (std::sqrt(2.0 * kNegligibleExponent) * (1.0 + 1e-6));
+    auto far = view(reach, n_basis, 1).col(0);
+    far = basis.widths * (std::sqrt(2.0 * kNegligibleExponent) * (1.0 + 1e-6));
     for (int k = 0; k < n_samples; ++k) {
       int lo = n_basis, hi = -1;
       for (int i = 0; i < n_basis; ++i) {
         const double d = x(k) - basis.centers(i);
-        if (std::abs(d) > far(i, 0)) {
+        if (std::abs(d) > far(i)) {
           a(i, k) = 0.0;
           continue;
         }

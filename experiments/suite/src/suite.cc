@@ -557,6 +557,8 @@ void in_parallel(int jobs, size_t n, const std::function<void(size_t, int)>& ite
 
 /// One demonstrator's recording at one target: (task, on the plant, seed, target).
 using Recording = std::tuple<std::string, bool, std::uint64_t, int>;
+/// The recording at episode e's target (its NPE reference, its replay).
+Recording recording_of(const Episode& e) { return {e.task, e.session == 3, e.seed, e.target}; }
 
 /// What the episodes of a suite share across the workers: per task (and plant) the task, its
 /// scene, and per demonstrator seed the demonstrations and a cache of outcomes (the rollouts'
@@ -588,17 +590,16 @@ class Settings {
     }
   }
 
-  /// Leaves the check of the recording at episode e's target (a replay episode) to the shard
-  /// that runs it (see run()).
-  void check_elsewhere(const Episode& e) { elsewhere_.insert({e.task, e.session == 3, e.seed, e.target}); }
+  /// Leaves the check of a recording to the shard that runs its replay episode (see run()).
+  void check_elsewhere(const Recording& r) { elsewhere_.insert(r); }
   /// The recordings replayed by record() so far.
   int checked() const { return checked_; }
 
   /// Records the demonstrations of every setting and seed prepared, on `jobs` threads (showing
   /// progress when they are many; `tty`: stderr is a terminal), and checks that each the episodes
-  /// use (but those left to another shard, check_elsewhere()) is clean: its replay (the target's own joints, executed as they are, judged as any
-  /// episode) succeeds; one that does not is an error naming the task, target, segment and
-  /// contact. The replays' outcomes stay in the setting's cache, so the suite's replay episodes
+  /// use (but those left to another shard, check_elsewhere()) is clean: its replay (the target's
+  /// own joints, executed as they are, judged as any episode) succeeds; one that does not is an
+  /// error naming the task, target, segment and contact. The replays' outcomes stay in the setting's cache, so the suite's replay episodes
   /// cost nothing more. (Session 3 checks its recordings at the fruits, on the plant; the lab's
   /// recordings it plans from are those harvesting checks in the lab.)
   ///
@@ -853,8 +854,8 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
   std::set<Recording> replayed;
   for (long i = 0; i < n; ++i) {
     const Episode& e = episodes[static_cast<size_t>(i)];
-    if (e.spec.method != episode::kReplay || !replayed.insert({e.task, e.session == 3, e.seed, e.target}).second) continue;
-    if (i < first || i >= last) settings.check_elsewhere(e);
+    if (e.spec.method != episode::kReplay || !replayed.insert(recording_of(e)).second) continue;
+    if (i < first || i >= last) settings.check_elsewhere(recording_of(e));
   }
   const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   settings.record(jobs, o.progress_tty);
