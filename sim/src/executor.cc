@@ -140,6 +140,7 @@ struct Executor::Impl {
   TaskSpec task;
   const ModelPtr* model = nullptr;
   const mjModel* m = nullptr;
+  ContactPass contact_pass;  ///< mj_step's contacts for less (collision.h)
   DataPtr data;
   RobotIndex robot;
   std::array<double, kRobotJoints> servo_lead{};     ///< kv / kp of each servo [s]
@@ -155,6 +156,7 @@ struct Executor::Impl {
       : task(t),
         model(&mp),
         m(mp.get()),
+        contact_pass(m),
         objects(detail::find_free_objects(m)),
         contact_rule(make_contact_rule(mp)),
         goal(make_goal(task, m, objects)) {
@@ -520,7 +522,7 @@ bool Executor::Impl::step(Episode& e, double t) {
   const auto t_step = Clock::now();
   StepResult s;
   try {
-    s = step_checked(m, data.get());
+    s = step_checked(m, data.get(), 1, &contact_pass);
   } catch (const MujocoError& err) {
     // MuJoCo's state is undefined after mju_error: stop, and start over from a fresh mjData
     result.physics_ms += elapsed_ms(t_step);

@@ -15,7 +15,7 @@ const char* warning_name(int warning) {
   return kNames[static_cast<std::size_t>(warning)];
 }
 
-StepResult step_checked(const mjModel* m, mjData* d, int n_steps) {
+StepResult step_checked(const mjModel* m, mjData* d, int n_steps, const ContactPass* pass) {
   install_mujoco_handlers();
   StepResult result;
   std::array<int, mjNWARNING> before{};
@@ -24,7 +24,11 @@ StepResult step_checked(const mjModel* m, mjData* d, int n_steps) {
     for (int i = 0; i < mjNWARNING; ++i) before[static_cast<std::size_t>(i)] = d->warning[i].number;
     const double t = d->time;
 
-    mj_step(m, d);
+    if (pass) {
+      pass->step(m, d);
+    } else {
+      mj_step(m, d);
+    }
     ++result.n_steps;
 
     // any counter that moved marks the step unstable

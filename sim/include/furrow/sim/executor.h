@@ -26,7 +26,8 @@
 ///    arm puts the gripper beside the torso).
 ///  - Held objects: kinematic attachment to the grasp site from the grasp event to the release
 ///    event, only if the object's grasp point lies within kCaptureRadius of the finger pads.
-///  - Stepping: step_checked() every step; any MuJoCo warning (or a MuJoCo error) stops the
+///  - Stepping: step_checked() every step, through the model's ContactPass (collision.h: mj_step's
+///    step, bit for bit, for less); any MuJoCo warning (or a MuJoCo error) stops the
 ///    episode with unstable = true. A non-finite plan value is unstable before any step.
 ///  - Contacts: judged by the contact rule of contacts.h (normal force for the robot, depth for
 ///    the held object; the task's intended contacts never count).
@@ -99,8 +100,8 @@ struct ExecutionResult {
   Trajectory executed_tool;       ///< t,x,y,z,qw,qx,qy,qz of the grasp site at the plan's rate
   std::vector<StateFrame> frames; ///< every 1/fps of simulated time (Executor::record_frames)
   double stopped_at = -1.0;       ///< the time stop_at_failure stopped the run [s]; -1: it did not
-  int n_steps = 0;                ///< mj_step calls
-  double physics_ms = 0.0;        ///< wall time inside mj_step [ms]
+  int n_steps = 0;                ///< physics steps (mj_step's, collision.h)
+  double physics_ms = 0.0;        ///< wall time inside the physics steps [ms]
   double total_ms = 0.0;          ///< wall time of run() [ms]
 };
 

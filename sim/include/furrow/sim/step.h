@@ -7,6 +7,7 @@
 /// d->warning[i].number before each mj_step and compares after, as dm_control's
 /// Physics.check_invalid_state() does. It never throws (STYLE rule 16).
 
+#include <furrow/sim/collision.h>
 #include <mujoco/mujoco.h>
 
 #include <string>
@@ -37,6 +38,7 @@ const char* warning_name(int warning);
 /// \param m        model (read-only, may be shared).
 /// \param d        this worker's data.
 /// \param n_steps  number of steps of m->opt.timestep each.
-StepResult step_checked(const mjModel* m, mjData* d, int n_steps = 1);
+/// \param pass     if given, pass->step(m, d) takes each step: the same step, for less (collision.h).
+StepResult step_checked(const mjModel* m, mjData* d, int n_steps = 1, const ContactPass* pass = nullptr);
 
 }  // namespace furrow::sim
