@@ -8,6 +8,7 @@
 #include <furrow/sim/step.h>
 
 #include <string>
+#include <utility>
 
 namespace {
 
@@ -39,21 +40,17 @@ void scene_step(benchmark::State& state, const std::string& scene, bool contact_
   state.counters["nv"] = model->nv;
 }
 
-void BM_SceneStep(benchmark::State& state, const std::string& scene) { scene_step(state, scene, false); }
-void BM_SceneStepContactPass(benchmark::State& state, const std::string& scene) { scene_step(state, scene, true); }
-
-BENCHMARK_CAPTURE(BM_SceneStep, tiago, std::string("tiago/tiago.xml"));
-BENCHMARK_CAPTURE(BM_SceneStep, digging, std::string("scenes/digging.xml"));
-BENCHMARK_CAPTURE(BM_SceneStep, seeding, std::string("scenes/seeding.xml"));
-BENCHMARK_CAPTURE(BM_SceneStep, irrigation, std::string("scenes/irrigation.xml"));
-BENCHMARK_CAPTURE(BM_SceneStep, harvesting, std::string("scenes/harvesting.xml"));
-BENCHMARK_CAPTURE(BM_SceneStep, harvesting_plant, std::string("scenes/harvesting_plant.xml"));
-
-BENCHMARK_CAPTURE(BM_SceneStepContactPass, tiago, std::string("tiago/tiago.xml"));
-BENCHMARK_CAPTURE(BM_SceneStepContactPass, digging, std::string("scenes/digging.xml"));
-BENCHMARK_CAPTURE(BM_SceneStepContactPass, seeding, std::string("scenes/seeding.xml"));
-BENCHMARK_CAPTURE(BM_SceneStepContactPass, irrigation, std::string("scenes/irrigation.xml"));
-BENCHMARK_CAPTURE(BM_SceneStepContactPass, harvesting, std::string("scenes/harvesting.xml"));
-BENCHMARK_CAPTURE(BM_SceneStepContactPass, harvesting_plant, std::string("scenes/harvesting_plant.xml"));
+// BM_SceneStep/<scene> (mj_step) and BM_SceneStepContactPass/<scene>
+const bool kRegistered = [] {
+  const std::pair<const char*, const char*> scenes[] = {
+      {"tiago", "tiago/tiago.xml"},           {"digging", "scenes/digging.xml"},
+      {"seeding", "scenes/seeding.xml"},      {"irrigation", "scenes/irrigation.xml"},
+      {"harvesting", "scenes/harvesting.xml"}, {"harvesting_plant", "scenes/harvesting_plant.xml"}};
+  for (const bool contact_pass : {false, true})
+    for (const auto& [name, file] : scenes)
+      benchmark::RegisterBenchmark((std::string(contact_pass ? "BM_SceneStepContactPass/" : "BM_SceneStep/") + name).c_str(),
+                                   scene_step, std::string(file), contact_pass);
+  return true;
+}();
 
 }  // namespace
