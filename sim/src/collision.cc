@@ -1,9 +1,11 @@
 // ContactPass: MuJoCo 2.2.2's mj_collision (src/engine/engine_collision_driver.c) with the
-// broadphase replaced by pairs listed once. Each step below follows the C source it replaces,
-// in the same order and with the same arithmetic, so that the contacts are bit-identical.
+// broadphase replaced by pairs listed once, and a box test before the costlier narrowphases.
+// Each step below follows the C source it replaces, in the same order and with the same
+// arithmetic, so that the contacts are bit-identical.
 #include <furrow/sim/collision.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace furrow::sim {
 namespace {
@@ -45,6 +47,33 @@ bool filtered(const mjModel* m, int g1, int g2) {
   return filterparent && (weld1 == parent2 || weld2 == parent1);
 }
 
+/// Grows every geom box [m]: MuJoCo's convex narrowphase (MPR, cylinders and ellipsoids) ends
+/// within opt.mpr_tolerance (1e-6 m by default) of the surfaces, so a box test must leave it room.
+constexpr mjtNum kBoxSlack = 1e-4;
+constexpr mjtNum kBoxSlackPerMprTolerance = 100;
+
+/// Narrowphases cheaper than the box test: sphere-sphere, sphere-capsule, capsule-capsule.
+bool cheap_narrowphase(int type1, int type2) {
+  const auto round = [](int t) { return t == mjGEOM_SPHERE || t == mjGEOM_CAPSULE; };
+  return round(type1) && round(type2);
+}
+
+mjtNum squared_distance(const mjtNum a[3], const mjtNum b[3]) {
+  const mjtNum x = a[0] - b[0], y = a[1] - b[1], z = a[2] - b[2];
+  return x * x + y * y + z * z;
+}
+
+/// MuJoCo's bounding-sphere test, mju_dist3(a, b) > bound, decided without the square root
+/// (and the call) unless the squared distance lies within 1e-9 of bound^2, where rounding could
+/// tell the two apart: the same decision always.
+bool spheres_apart(const mjtNum a[3], const mjtNum b[3], mjtNum bound) {
+  constexpr mjtNum kUndecided = 1e-9;  // relative; both computations round by ~1e-16
+  const mjtNum d2 = squared_distance(a, b), b2 = bound * bound;
+  if (d2 > b2 * (1 + kUndecided)) return true;
+  if (d2 < b2 * (1 - kUndecided)) return false;
+  return mju_dist3(a, b) > bound;
+}
+
 /// mju_makeFrame (engine_util_spatial.c): completes a contact frame from its normal.
 void make_frame(mjtNum frame[9]) {
   if (mju_normalize3(frame) < 0.5) mju_error("xaxis of contact frame undefined");
@@ -64,6 +93,66 @@ void make_frame(mjtNum frame[9]) {
 }
 
 }  // namespace
+
+namespace detail {
+
+bool geom_box(const mjModel* m, int g, mjtNum half[3]) {
+  const mjtNum* size = m->geom_size + 3 * g;
+  switch (m->geom_type[g]) {
+    case mjGEOM_BOX:
+    case mjGEOM_ELLIPSOID:
+      mju_copy3(half, size);
+      return true;
+    case mjGEOM_SPHERE:
+      half[0] = half[1] = half[2] = size[0];
+      return true;
+    case mjGEOM_CAPSULE:  // radius, half-length along z
+      half[0] = half[1] = size[0];
+      half[2] = size[1] + size[0];
+      return true;
+    case mjGEOM_CYLINDER:
+      half[0] = half[1] = size[0];
+      half[2] = size[1];
+      return true;
+    default:
+      return false;
+  }
+}
+
+bool pair_boxes(const mjModel* m, int g1, int g2, mjtNum margin, mjtNum half1[3], mjtNum half2[3]) {
+  if (cheap_narrowphase(m->geom_type[g1], m->geom_type[g2]) || !geom_box(m, g1, half1) || !geom_box(m, g2, half2))
+    return false;
+  const mjtNum slack = std::max(kBoxSlack, kBoxSlackPerMprTolerance * m->opt.mpr_tolerance);
+  for (int k = 0; k < 3; ++k) {
+    half1[k] += margin + slack;
+    half2[k] += slack;
+  }
+  return true;
+}
+
+bool boxes_apart(const mjData* d, int g1, const mjtNum half1[3], int g2, const mjtNum half2[3]) {
+  const mjtNum* r1 = d->geom_xmat + 9 * g1;  // row-major: column i is axis i in the world
+  const mjtNum* r2 = d->geom_xmat + 9 * g2;
+  mjtNum t[3];
+  mju_sub3(t, d->geom_xpos + 3 * g2, d->geom_xpos + 3 * g1);
+  // c(i, j) = axis i of box 1 . axis j of box 2
+  mjtNum c[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) c[i][j] = r1[i] * r2[j] + r1[3 + i] * r2[3 + j] + r1[6 + i] * r2[6 + j];
+  for (int i = 0; i < 3; ++i) {  // box 1's face normals
+    const mjtNum along = std::abs(t[0] * r1[i] + t[1] * r1[3 + i] + t[2] * r1[6 + i]);
+    const mjtNum reach = half1[i] + half2[0] * std::abs(c[i][0]) + half2[1] * std::abs(c[i][1]) + half2[2] * std::abs(c[i][2]);
+    if (along > reach) return true;
+  }
+  for (int j = 0; j < 3; ++j) {  // box 2's
+    const mjtNum along = std::abs(t[0] * r2[j] + t[1] * r2[3 + j] + t[2] * r2[6 + j]);
+    const mjtNum reach = half2[j] + half1[0] * std::abs(c[0][j]) + half1[1] * std::abs(c[1][j]) + half1[2] * std::abs(c[2][j]);
+    if (along > reach) return true;
+  }
+  return false;
+}
+
+}  // namespace detail
 
 ContactPass::ContactPass(const mjModel* m)
     : disableflags_(m->opt.disableflags), enableflags_(m->opt.enableflags) {
@@ -135,6 +224,7 @@ ContactPass::GeomPair ContactPass::make_geom_pair(const mjModel* m, int g1, int 
   p.sphere_bound = m->geom_rbound[g1] + m->geom_rbound[g2] + margin;
   p.plane = m->geom_type[g1] == mjGEOM_PLANE ? 1 : m->geom_type[g2] == mjGEOM_PLANE ? 2 : 0;
   p.box_box = m->geom_type[g1] == mjGEOM_BOX && m->geom_type[g2] == mjGEOM_BOX;
+  p.box_test = detail::pair_boxes(m, g1, g2, margin, p.half1, p.half2);
   mjtNum friction[5];
   if (m->geom_priority[g1] != m->geom_priority[g2]) {
     // the higher priority's
@@ -197,18 +287,23 @@ void ContactPass::collide(const mjModel* m, mjData* d) const {
   for (const BodyPair& bp : body_pairs_) {
     // the bodies' balls apart: so is every geom pair's bounding sphere (MuJoCo's test below)
     const BodyBall &ball1 = balls_[std::size_t(bp.b1)], &ball2 = balls_[std::size_t(bp.b2)];
-    if (ball1.radius >= 0 && ball2.radius >= 0 &&
-        mju_dist3(centres + 3 * bp.b1, centres + 3 * bp.b2) > ball1.radius + ball2.radius)
-      continue;
-    for (int i = bp.first; i < bp.last; ++i) collide_pair(m, d, geom_pairs_[std::size_t(i)]);
+    if (ball1.radius >= 0 && ball2.radius >= 0) {
+      const mjtNum reach = ball1.radius + ball2.radius;
+      if (squared_distance(centres + 3 * bp.b1, centres + 3 * bp.b2) > reach * reach) continue;
+    }
+    for (int i = bp.first; i < bp.last; ++i) {
+      const GeomPair& p = geom_pairs_[std::size_t(i)];
+      if (p.sphere_test && spheres_apart(d->geom_xpos + 3 * p.g1, d->geom_xpos + 3 * p.g2, p.sphere_bound)) continue;
+      if (p.box_test && detail::boxes_apart(d, p.g1, p.half1, p.g2, p.half2)) continue;
+      collide_pair(m, d, p);
+    }
   }
   mjFREESTACK;
 }
 
-/// mj_collideGeoms from its bounding-sphere test on.
+/// mj_collideGeoms after its bounding-sphere test.
 void ContactPass::collide_pair(const mjModel* m, mjData* d, const GeomPair& p) const {
   const int g1 = p.g1, g2 = p.g2;
-  if (p.sphere_test && mju_dist3(d->geom_xpos + 3 * g1, d->geom_xpos + 3 * g2) > p.sphere_bound) return;
   if (p.plane) {
     // plane_geom: the other geom's centre above the plane by more than its bound
     const int gp = p.plane == 1 ? g1 : g2, go = p.plane == 1 ? g2 : g1;

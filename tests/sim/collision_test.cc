@@ -2,7 +2,8 @@
 // mj_step, one by ContactPass::step, under the same controls. At every step the contact lists
 // must agree field for field, bit for bit, and so must the states: on each task's demonstration
 // played in its scene, and on a pile of free boxes, capsules, cylinders and spheres (multi-geom
-// bodies, an <exclude>, a parent-child pair) dropped onto a plane and a table. A model the pass
+// bodies, an <exclude>, a parent-child pair) dropped onto a plane and a table. The box test the
+// pass puts before the narrowphase never hides a contact the narrowphase finds. A model the pass
 // does not handle (a <pair>) steps through MuJoCo itself.
 #include <furrow/sim/collision.h>
 #include <furrow/sim/executor.h>
@@ -10,7 +11,10 @@
 #include <furrow/sim/robot.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <cstring>
+#include <random>
+#include <utility>
 #include <string>
 
 #include "furrow/io/demos.h"
@@ -151,6 +155,64 @@ TEST(ContactPassTest, SameContactsAsMujocoOnAPileOfPrimitives) {
   const DataPtr reference = make_data(model), data = make_data(model);
   const long contacts = expect_same_steps(model.get(), reference.get(), data.get(), 1500, [](mjData*) {});
   EXPECT_GT(contacts, 1500) << "the pile settled without touching";
+}
+
+// The box test is sound: at random poses of two primitives, from overlapping to just past their
+// bounding spheres, wherever the boxes are apart MuJoCo's narrowphase finds no contact, with and
+// without a margin (and it finds contacts, and the boxes are apart, often enough to mean it).
+TEST(ContactPassTest, WhereTheBoxesAreApartTheNarrowphaseFindsNothing) {
+  constexpr int kPoses = 20000;  // per pair of types and margin
+  const std::pair<int, const char*> shapes[] = {{mjGEOM_SPHERE, R"(type="sphere" size="0.04")"},
+                                                {mjGEOM_CAPSULE, R"(type="capsule" size="0.02 0.06")"},
+                                                {mjGEOM_ELLIPSOID, R"(type="ellipsoid" size="0.05 0.02 0.03")"},
+                                                {mjGEOM_CYLINDER, R"(type="cylinder" size="0.03 0.05")"},
+                                                {mjGEOM_BOX, R"(type="box" size="0.05 0.02 0.08")"}};
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), share(0.0, 1.2);
+  long tested = 0;
+  for (const auto& [type1, shape1] : shapes) {
+    for (const auto& [type2, shape2] : shapes) {
+      if (type1 > type2) continue;
+      for (const double margin : {0.0, 0.01}) {
+        const std::string m_attr = " margin=\"" + std::to_string(margin) + "\"";
+        const ModelPtr model = load_model_from_string(
+            "<mujoco><worldbody><body><freejoint/><geom " + std::string(shape1) + m_attr +
+                "/></body><body><freejoint/><geom " + shape2 + m_attr + "/></body></worldbody></mujoco>",
+            "two primitives");
+        const mjModel* m = model.get();
+        const DataPtr data = make_data(model);
+        mjtNum half1[3], half2[3];
+        if (!detail::pair_boxes(m, 0, 1, margin, half1, half2)) continue;
+        const mjfCollision narrowphase = mjCOLLISIONFUNC[type1][type2];
+        ASSERT_NE(narrowphase, nullptr);
+        const double reach = m->geom_rbound[0] + m->geom_rbound[1] + margin;
+        int apart = 0, touching = 0, wrong = 0;
+        for (int k = 0; k < kPoses; ++k) {
+          mjtNum* q = data->qpos;
+          Eigen::Vector3d dir(unit(rng), unit(rng), unit(rng));
+          dir = dir.normalized() * share(rng) * reach;
+          q[0] = q[1] = q[2] = 0.0;
+          for (int i = 0; i < 3; ++i) q[7 + i] = dir(i);
+          for (int body = 0; body < 2; ++body) {
+            for (int i = 0; i < 4; ++i) q[7 * body + 3 + i] = unit(rng);
+            mju_normalize4(q + 7 * body + 3);
+          }
+          mj_kinematics(m, data.get());
+          mjContact con[mjMAXCONPAIR];
+          const int found = narrowphase(m, data.get(), con, 0, 1, margin);
+          const bool boxes_apart = detail::boxes_apart(data.get(), 0, half1, 1, half2);
+          apart += boxes_apart;
+          touching += found > 0;
+          wrong += boxes_apart && found > 0;
+        }
+        EXPECT_EQ(wrong, 0) << shape1 << " and " << shape2 << ", margin " << margin;
+        EXPECT_GT(apart, kPoses / 20) << shape1 << " and " << shape2 << ": the boxes were rarely apart";
+        EXPECT_GT(touching, kPoses / 20) << shape1 << " and " << shape2 << ": the geoms rarely touched";
+        ++tested;
+      }
+    }
+  }
+  EXPECT_EQ(tested, 2 * 12) << "every pair of types but sphere-sphere, sphere-capsule and capsule-capsule";
 }
 
 TEST(ContactPassTest, AModelWithPredefinedPairsStepsThroughMujoco) {

@@ -4,12 +4,13 @@
 ///
 /// MuJoCo 2.2.2's broadphase spends more than its narrowphase on furrow's scenes: every step
 /// it fits a frame to all geom centres (an eigen-decomposition), sorts the bodies' boxes, and
-/// walks 120-330 geom pairs to the bounding-sphere test, of which about 10-30 pass. The pairs
-/// that may collide are fixed by the model (contype/conaffinity, welds, parents, <exclude>),
-/// so ContactPass lists them once, per body pair in MuJoCo's order, and each step tests a
-/// bounding sphere per body pair before MuJoCo's own per-geom test. What reaches the
-/// narrowphase, and every contact it adds, is what mj_collision adds: the same contacts, in the
-/// same order, field for field (tests/sim/collision_test.cc compares them at every step of
+/// walks 120-330 geom pairs to the bounding-sphere test, of which about 10-30 pass, most of them
+/// then apart. The pairs that may collide are fixed by the model (contype/conaffinity, welds,
+/// parents, <exclude>), so ContactPass lists them once, per body pair in MuJoCo's order. Each
+/// step it tests a bounding ball per body pair, then MuJoCo's own sphere test per geom pair,
+/// then, before a narrowphase that costs more than the test (a box, cylinder or ellipsoid),
+/// boxes around the two geoms. Every contact is what mj_collision adds: the same contacts, in
+/// the same order, field for field (tests/sim/collision_test.cc compares them at every step of
 /// each task's episode, and the states stay bit-identical).
 ///
 /// The pass covers MuJoCo's default mode: dynamic collisions with no <pair>, no override, no
@@ -22,6 +23,20 @@
 #include <vector>
 
 namespace furrow::sim {
+
+namespace detail {
+/// Half-extents of a box, in geom g's own frame, that holds the geom (a box, sphere, capsule,
+/// cylinder or ellipsoid); false for any other type.
+bool geom_box(const mjModel* m, int g, mjtNum half[3]);
+/// The boxes ContactPass tests before the narrowphase of g1 and g2 (in mj_collideGeoms' order):
+/// their geom boxes, g1's grown by `margin`, both by a slack the convex narrowphase's tolerance
+/// needs. False where the narrowphase costs less than the test (spheres and capsules only) or a
+/// geom has no box.
+bool pair_boxes(const mjModel* m, int g1, int g2, mjtNum margin, mjtNum half1[3], mjtNum half2[3]);
+/// Whether boxes of half-extents half1 and half2 in the frames of geoms g1 and g2 are apart
+/// along one of their six face normals (then so is everything inside them).
+bool boxes_apart(const mjData* d, int g1, const mjtNum half1[3], int g2, const mjtNum half2[3]);
+}  // namespace detail
 
 class ContactPass {
  public:
@@ -50,6 +65,9 @@ class ContactPass {
     mjtNum margin = 0, includemargin = 0;
     mjtNum sphere_bound = 0;  ///< rbound1 + rbound2 + margin; used when both rbounds are > 0
     bool sphere_test = false;
+    /// detail::pair_boxes: apart, the narrowphase has nothing to find.
+    bool box_test = false;
+    mjtNum half1[3] = {}, half2[3] = {};
     mjtNum friction[5] = {};
     mjtNum solref[mjNREF] = {};
     mjtNum solimp[mjNIMP] = {};
