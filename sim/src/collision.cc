@@ -257,6 +257,7 @@ ContactPass::GeomPair ContactPass::make_geom_pair(const mjModel* m, int g1, int 
     mju_scl(p.solimp, m->geom_solimp + mjNIMP * g1, mix, mjNIMP);
     mju_addToScl(p.solimp, m->geom_solimp + mjNIMP * g2, 1 - mix, mjNIMP);
   }
+  if (p.condim > 6 || p.condim < 0) mju_error("Invalid condim value");  // SHOULD NOT OCCUR (compiled)
   friction[1] = friction[0];  // unpack to 5D
   friction[3] = friction[4];
   for (int i = 0; i < 5; ++i) p.friction[i] = mju_max(mjMINMU, friction[i]);
@@ -269,10 +270,14 @@ bool ContactPass::handles(const mjModel* m) const {
 }
 
 void ContactPass::collide(const mjModel* m, mjData* d) const {
-  if (!handles(m)) {
+  if (handles(m)) {
+    find_contacts(m, d);
+  } else {
     mj_collision(m, d);
-    return;
   }
+}
+
+void ContactPass::find_contacts(const mjModel* m, mjData* d) const {
   d->ncon = 0;
   if (mjDISABLED(mjDSBL_CONSTRAINT) || mjDISABLED(mjDSBL_CONTACT) || m->nconmax == 0 || m->nbody < 2) return;
 
@@ -340,7 +345,6 @@ void ContactPass::collide_pair(const mjModel* m, mjData* d, const GeomPair& p) c
   }
 
   for (int i = 0; i < num; ++i) {
-    if (p.condim > 6 || p.condim < 0) mju_error("Invalid condim value");
     con[i].dim = p.condim;
     con[i].geom1 = g1;
     con[i].geom2 = g2;
@@ -373,7 +377,7 @@ void ContactPass::step(const mjModel* m, mjData* d) const {
   mj_transmission(m, d);
   mj_crb(m, d);
   mj_factorM(m, d);
-  collide(m, d);
+  find_contacts(m, d);
   mj_makeConstraint(m, d);
   mj_projectConstraint(m, d);
   // the rest of mj_forwardSkip

@@ -599,9 +599,10 @@ class Settings {
   /// progress when they are many; `tty`: stderr is a terminal), and checks that each the episodes
   /// use (but those left to another shard, check_elsewhere()) is clean: its replay (the target's
   /// own joints, executed as they are, judged as any episode) succeeds; one that does not is an
-  /// error naming the task, target, segment and contact. The replays' outcomes stay in the setting's cache, so the suite's replay episodes
-  /// cost nothing more. (Session 3 checks its recordings at the fruits, on the plant; the lab's
-  /// recordings it plans from are those harvesting checks in the lab.)
+  /// error naming the task, target, segment and contact. The replays' outcomes stay in the
+  /// setting's cache, so the suite's replay episodes cost nothing more. (Session 3 checks its
+  /// recordings at the fruits, on the plant; the lab's recordings it plans from are those
+  /// harvesting checks in the lab.)
   ///
   /// Only the first seed's recordings stay in memory (the seeds are checked last to first);
   /// hold() records a later seed's again, the same bytes, when its episodes run.
@@ -854,8 +855,9 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
   std::set<Recording> replayed;
   for (long i = 0; i < n; ++i) {
     const Episode& e = episodes[static_cast<size_t>(i)];
-    if (e.spec.method != episode::kReplay || !replayed.insert(recording_of(e)).second) continue;
-    if (i < first || i >= last) settings.check_elsewhere(recording_of(e));
+    if (e.spec.method != episode::kReplay) continue;
+    const Recording r = recording_of(e);
+    if (replayed.insert(r).second && (i < first || i >= last)) settings.check_elsewhere(r);
   }
   const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   settings.record(jobs, o.progress_tty);

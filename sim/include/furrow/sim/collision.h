@@ -51,10 +51,6 @@ class ContactPass {
   /// Whether this model and its current flags are ones the pass handles itself.
   bool handles(const mjModel* m) const;
 
-  /// Candidate pairs (for tests and benches).
-  int body_pairs() const { return int(body_pairs_.size()); }
-  int geom_pairs() const { return int(geom_pairs_.size()); }
-
  private:
   /// One geom pair, ordered by type as mj_collideGeoms orders it, with its contact parameters.
   struct GeomPair {
@@ -84,6 +80,8 @@ class ContactPass {
   };
 
   static GeomPair make_geom_pair(const mjModel* m, int g1, int g2);
+  /// collide() for a model the pass handles.
+  void find_contacts(const mjModel* m, mjData* d) const;
   void collide_pair(const mjModel* m, mjData* d, const GeomPair& p) const;
 
   int disableflags_ = 0, enableflags_ = 0;
