@@ -1060,7 +1060,7 @@ cases:
     - "{furrow} run {in}/suite/good_two.yaml --out {out}/whole"
     - "grep '^1,' {out}/whole/journal.csv >> {out}/r/journal.csv"
   args: run {in}/suite/good_two.yaml --shard 1/2 --resume --out {out}/r
-  expect: ["{out}/r/journal.csv:3: episode index 1 is outside this shard's 0..0"]
+  expect: ["{out}/r/journal.csv:3: episode 1 is not shard 1/2's (furrow run --shard)"]
 - name: journal_episode_twice
   kind: journal
   setup: ["{furrow} run {in}/suite/good_two.yaml --jobs 1 --out {out}/r", "sed -n '2p' {out}/r/journal.csv >> {out}/r/journal.csv"]

@@ -3,10 +3,12 @@
 // `furrow report`; bad suite files.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <csignal>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <tuple>
 
 #include "furrow/io/csv.h"
 #include "furrow/io/task_yaml.h"
@@ -51,6 +53,50 @@ TEST(Suite, EpisodesCsvIsTheSameForOneAndTwoJobsAndForThreeShardsMerged) {
   }
   ASSERT_EQ(run_furrow("merge" + shards + " --out " + dir.file("merged")).exit_code, 0);
   EXPECT_EQ(read_file(dir.file("merged/episodes.csv")), one);
+}
+
+// The order shards split a suite in: a permutation of its episodes in which a task's episodes of
+// one demonstrator are one run (session 3's harvesting with the lab's), and in it those at one
+// target (the lab's, then the plant's) in the suite's session order; and the episodes that differ
+// only in the workspace guard are neighbours.
+TEST(Suite, ShardOrderKeepsATasksDemonstratorAndATargetTogetherAndGuardPairsNextToEachOther) {
+  const suite::SuiteSpec paper = suite::load_suite("paper");
+  const std::vector<suite::Episode> episodes = suite::enumerate(paper);
+  const std::vector<long> order = suite::shard_order(paper, episodes);
+  ASSERT_EQ(order.size(), episodes.size());
+  std::vector<long> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  for (size_t k = 0; k < sorted.size(); ++k) ASSERT_EQ(sorted[k], long(k)) << "not a permutation";
+
+  // each group's first position and its size so far: a group is one run if first + size - 1 == k
+  std::map<std::tuple<std::string, std::uint64_t>, std::pair<size_t, size_t>> demonstrator;
+  std::map<std::tuple<std::string, std::uint64_t, bool, int>, std::pair<size_t, size_t>> target;
+  const auto one_run = [](auto& groups, const auto& key, size_t k) {
+    auto [it, fresh] = groups.try_emplace(key, k, 0);
+    ++it->second.second;
+    return std::make_pair(it->second.first + it->second.second - 1 == k, fresh);
+  };
+  for (size_t k = 0; k < order.size(); ++k) {
+    const suite::Episode& e = episodes[size_t(order[k])];
+    EXPECT_TRUE(one_run(demonstrator, std::make_tuple(e.task, e.seed), k).first) << e.task << " seed " << e.seed << " is split";
+    const auto [run, fresh] = one_run(target, std::make_tuple(e.task, e.seed, e.session == 3, e.target), k);
+    EXPECT_TRUE(run) << e.task << " seed " << e.seed << " target " << e.target << " is split";
+    if (!fresh) {
+      EXPECT_GE(e.session, episodes[size_t(order[k - 1])].session) << "position " << k;
+    }
+  }
+  EXPECT_EQ(demonstrator.size(), paper.tasks.size() * paper.demo_seeds.size());
+  EXPECT_EQ(target.size(), (paper.tasks.size() * 25 + 5) * paper.demo_seeds.size());  // 25 targets; 5 fruits
+
+  ASSERT_EQ(paper.guards.size(), 2u);
+  for (size_t k = 0; k < order.size(); k += 2) {
+    const suite::Episode& a = episodes[size_t(order[k])];
+    const suite::Episode& b = episodes[size_t(order[k + 1])];
+    EXPECT_TRUE(a.session == b.session && a.task == b.task && a.seed == b.seed && a.target == b.target &&
+                a.spec.column() == b.spec.column() && a.spec.db_size == b.spec.db_size &&
+                a.spec.workspace_guard != b.spec.workspace_guard)
+        << "positions " << k << " and " << k + 1 << ": episodes " << order[k] << " and " << order[k + 1];
+  }
 }
 
 // A recording with a replay episode is checked (replayed) once over the shards: by the shard

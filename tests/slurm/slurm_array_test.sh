@@ -257,14 +257,13 @@ for i in $(seq 1 "$shards"); do
   [ -f "$d/episodes.csv" ] && fail "$d/episodes.csv: a single shard wrote the suite's final file"
   n=$(grep -vc '^#' "$d/journal.csv")   # the episodes: every line but the header
   [ "$n" -gt 0 ] || fail "$d/journal.csv: shard $i ran nothing"
-  # shard i of N holds the i-th contiguous block of the suite's episodes: [E(i-1)/N, E i/N)
-  bad=$(grep -v '^#' "$d/journal.csv" | cut -d, -f1 | awk -v i="$i" -v n="$shards" -v e="$(grep -vc '^#' "$tmp/plain/journal.csv")" \
-    '$1 < int(e * (i - 1) / n) || $1 >= int(e * i / n)' | head -n 1)
-  [ -z "$bad" ] || fail "$d/journal.csv holds episode $bad, which is not shard $i's"
   total=$((total + n))
   ls "$tmp/work"/furrow-shard-"${array_id}"_"$i".log > /dev/null 2>&1 || fail "no Slurm log for task $i in $tmp/work"
 done
 [ "$total" -eq "$rows" ] || fail "the shard journals hold $total episodes, the suite $rows"
+# and each episode once (which shard holds which: furrow's shard_order, not this script's)
+twice=$(cat "$tmp"/results/shard-*/journal.csv | grep -v '^#' | cut -d, -f1 | sort -n | uniq -d | head -n 1)
+[ -z "$twice" ] || fail "episode $twice is in two shards' journals"
 [ -s "$tmp/results/merged/summary.json" ] || fail "the merge job wrote no summary.json"
 if ! cmp "$plain" "$merged"; then
   diff "$plain" "$merged" | head -n 20 >&2

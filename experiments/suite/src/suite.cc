@@ -24,6 +24,7 @@
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <numeric>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -117,14 +118,18 @@ void check_size(const SuiteSpec& suite, int shards) {
   }
 }
 
-/// Checks each journal row (journal::RowCheck): an index of episodes [first, last) whose row is that
-/// episode's (session, task, method, database, guard, seed, target).
-journal::RowCheck row_check(const std::vector<Episode>& episodes, long first, long last) {
-  return [&episodes, first, last](long i, const std::string& text, const std::string& where) {
-    if (i < first || i >= last) {
-      throw Error(where + ": episode index " + std::to_string(i) + " is outside " +
-                  (last - first == long(episodes.size()) ? "the suite's " : "this shard's ") + std::to_string(first) +
-                  ".." + std::to_string(last - 1));
+/// Checks each journal row (journal::RowCheck): an index of an episode `held` holds (empty: any of
+/// the suite's; else this shard's, `shard` "I/N") whose row is that episode's (session, task,
+/// method, database, guard, seed, target).
+journal::RowCheck row_check(const std::vector<Episode>& episodes, const std::vector<bool>& held = {},
+                            const std::string& shard = "") {
+  return [&episodes, held, shard](long i, const std::string& text, const std::string& where) {
+    if (i < 0 || i >= long(episodes.size())) {
+      throw Error(where + ": episode index " + std::to_string(i) + " is outside the suite's 0.." +
+                  std::to_string(long(episodes.size()) - 1));
+    }
+    if (!held.empty() && !held[size_t(i)]) {
+      throw Error(where + ": episode " + std::to_string(i) + " is not shard " + shard + "'s (furrow run --shard)");
     }
     const episode::EpisodeRow r = episode::parse_row(text, where);
     const Episode& e = episodes[size_t(i)];
@@ -135,6 +140,19 @@ journal::RowCheck row_check(const std::vector<Episode>& episodes, long first, lo
                   std::to_string(e.seed) + ", target " + std::to_string(e.target) + ")");
     }
   };
+}
+
+/// Which shard of `shards` (1..shards) runs each episode (shard_order()).
+std::vector<int> shard_of(const SuiteSpec& suite, const std::vector<Episode>& episodes, int shards) {
+  const std::vector<long> order = shard_order(suite, episodes);
+  const long n = static_cast<long>(order.size());
+  std::vector<int> of(order.size());
+  int shard = 1;
+  for (long k = 0; k < n; ++k) {
+    while (k >= n * shard / shards) ++shard;
+    of[size_t(order[size_t(k)])] = shard;
+  }
+  return of;
 }
 
 /// Refuses (before anything is written) an output of a run in `out` that is a symbolic link: the
@@ -416,6 +434,43 @@ std::vector<Episode> enumerate(const SuiteSpec& suite) {
     }
   }
   return out;
+}
+
+std::vector<long> shard_order(const SuiteSpec& suite, const std::vector<Episode>& episodes) {
+  // sorts by (task, seed, on the plant, target, session, method and database, guard); an episode's
+  // session, method and guard are its place in enumerate()'s block of one session, task and seed,
+  // whose parts (one per guard) hold the same methods and targets
+  struct Key {
+    size_t task, seed;  // ranks: the order tasks first appear in, the suite's seeds
+    bool plant;
+    int target;
+    long block, method, guard;
+    bool operator<(const Key& o) const {
+      return std::tie(task, seed, plant, target, block, method, guard) <
+             std::tie(o.task, o.seed, o.plant, o.target, o.block, o.method, o.guard);
+    }
+  };
+  const long n = static_cast<long>(episodes.size()), guards = static_cast<long>(suite.guards.size());
+  const auto same_block = [](const Episode& a, const Episode& b) {
+    return a.session == b.session && a.task == b.task && a.seed == b.seed;
+  };
+  std::vector<std::string> tasks;
+  std::vector<Key> keys(episodes.size());
+  for (long first = 0, end = 0; first < n; first = end) {
+    const Episode& e = episodes[size_t(first)];
+    while (end < n && same_block(episodes[size_t(end)], e)) ++end;
+    const size_t task = size_t(std::find(tasks.begin(), tasks.end(), e.task) - tasks.begin());
+    if (task == tasks.size()) tasks.push_back(e.task);
+    const size_t seed = size_t(std::find(suite.demo_seeds.begin(), suite.demo_seeds.end(), e.seed) - suite.demo_seeds.begin());
+    const long part = (end - first) / guards;
+    for (long i = first; i < end; ++i) {
+      keys[size_t(i)] = {task, seed, e.session == 3, episodes[size_t(i)].target, first, (i - first) % part, (i - first) / part};
+    }
+  }
+  std::vector<long> order(episodes.size());
+  std::iota(order.begin(), order.end(), 0L);
+  std::sort(order.begin(), order.end(), [&keys](long a, long b) { return keys[size_t(a)] < keys[size_t(b)]; });
+  return order;
 }
 
 
@@ -821,11 +876,13 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
   check_size(suite, o.shards);
   const std::vector<Episode> episodes = enumerate(suite);
   const long n = static_cast<long>(episodes.size());
-  const long first = n * (o.shard - 1) / o.shards, last = n * o.shard / o.shards;
+  const std::vector<int> shard_of_episode = shard_of(suite, episodes, o.shards);
+  std::vector<bool> held(episodes.size());
+  for (size_t i = 0; i < episodes.size(); ++i) held[i] = shard_of_episode[i] == o.shard;
   const Fingerprint fp = fingerprint(suite);
   const std::string shard = std::to_string(o.shard) + "/" + std::to_string(o.shards);
   const std::string journal_path = o.out + "/journal.csv";
-  const journal::RowCheck check = row_check(episodes, first, last);
+  const journal::RowCheck check = row_check(episodes, held, shard);
   const journal::HeaderCheck same_run = [&](const journal::Header& h) {
     if (!o.resume) throw Error(journal_path + ": a journal is already there; use --resume to go on, or another --out");
     check_identity(h, fp, shard, journal_path);
@@ -836,8 +893,8 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
   refuse_linked_outputs(o.out);
   const auto missing = [&] {
     std::vector<long> todo;
-    for (long i = first; i < last; ++i) {
-      if (!journal || !journal->rows.count(i)) todo.push_back(i);
+    for (long i = 0; i < n; ++i) {
+      if (held[size_t(i)] && (!journal || !journal->rows.count(i))) todo.push_back(i);
     }
     return todo;
   };
@@ -857,7 +914,7 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
     const Episode& e = episodes[static_cast<size_t>(i)];
     if (e.spec.method != episode::kReplay) continue;
     const Recording r = recording_of(e);
-    if (replayed.insert(r).second && (i < first || i >= last)) settings.check_elsewhere(r);
+    if (replayed.insert(r).second && !held[size_t(i)]) settings.check_elsewhere(r);
   }
   const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   settings.record(jobs, o.progress_tty);
@@ -998,7 +1055,7 @@ void merge(const SuiteSpec& suite, const std::vector<std::string>& dirs, const s
   check_size(suite, 0);
   const std::vector<Episode> episodes = enumerate(suite);
   const long n = static_cast<long>(episodes.size());
-  const journal::RowCheck check = row_check(episodes, 0, n);
+  const journal::RowCheck check = row_check(episodes);
   const Fingerprint fp = fingerprint(suite);
   std::map<long, std::string> all;
   std::map<long, size_t> holder;  // which folder holds each episode
@@ -1029,14 +1086,14 @@ void merge(const SuiteSpec& suite, const std::vector<std::string>& dirs, const s
     headers.push_back(c->header);
   }
   if (static_cast<long>(all.size()) != n) {
+    const std::string& split = headers.front().shard;
+    const int shards = std::stoi(split.substr(split.find('/') + 1));
+    const std::vector<int> of = shard_of(suite, episodes, shards);
     long a = 0;
     while (all.count(a)) ++a;
-    long b = a;
-    while (b + 1 < n && !all.count(b + 1)) ++b;
-    const std::string& split = headers.front().shard;
-    const long shards = std::stol(split.substr(split.find('/') + 1));
-    long which = 1;
-    while (n * which / shards <= a) ++which;
+    long b = a;  // the missing episodes from a on, of a's shard
+    while (b + 1 < n && !all.count(b + 1) && of[size_t(b + 1)] == of[size_t(a)]) ++b;
+    const int which = of[size_t(a)];
     throw Error("merge: the folders hold " + std::to_string(all.size()) + " of the suite's " + std::to_string(n) +
                 " episodes; episodes " + std::to_string(a) + ".." + std::to_string(b) + " are in none of them (shard " +
                 std::to_string(which) + "/" + std::to_string(shards) + ": not given, or not finished: --resume it)");
@@ -1075,7 +1132,7 @@ void report(const std::string& dir) {
   const std::string path = dir + "/journal.csv";
   const Fingerprint fp = fingerprint(suite);
   const std::optional<journal::Contents> journal =
-      journal::read(path, row_check(episodes, 0, long(episodes.size())), [&](const journal::Header& h) {
+      journal::read(path, row_check(episodes), [&](const journal::Header& h) {
         check_same_suite(h, fp, path);
         if (h.fingerprint != fp.hash) {  // the same suite, other files: the report is the journal's
           std::fprintf(stderr, "furrow: warning: %s: files changed since the run (%s)\n", path.c_str(),

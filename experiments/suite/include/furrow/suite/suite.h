@@ -125,12 +125,20 @@ struct Episode {
 /// derived, not run).
 std::vector<Episode> enumerate(const SuiteSpec& suite);
 
+/// The order --shard splits a suite's episodes in (their indices of enumerate()): N shards run N
+/// equal consecutive parts of it. It keeps together the episodes that can share work in one
+/// process: a task's episodes of one demonstrator (its recordings), and among them those at one
+/// target, in every session, method, database and guard, whose plans often coincide (the guard
+/// does not change a plan; session 2's conventional-1 plans as session 1's conventional-db of 1
+/// demonstration does, and databases of k and k + 1 often pick the same). Tasks in the order they
+/// first appear, then seeds, then the lab before the plant (session 3), then targets.
+std::vector<long> shard_order(const SuiteSpec& suite, const std::vector<Episode>& episodes);
+
 struct RunOptions {
   std::string out;        ///< output folder
   int jobs = 0;           ///< worker threads; 0: the number of cores
   int shard = 1;          ///< this shard, 1..shards
-  /// Shard I of N runs the I-th of N contiguous blocks of the suite's episodes (n (I-1) / N
-  /// up to n I / N): neighbours share tasks, demonstrations and plans (the runners' cache).
+  /// Shard I of N runs positions n (I-1) / N up to n I / N of shard_order() (n episodes).
   int shards = 1;
   bool resume = false;    ///< skip the episodes already in out/journal.csv
   bool force = false;     ///< write into a non-empty folder that holds no results of furrow's
