@@ -199,6 +199,13 @@ const sim::PoseSpec* knot_pose(const sim::SegmentSpec& seg, int knot) {
   return knot < static_cast<int>(seg.via.size()) ? &seg.via[static_cast<size_t>(knot)] : &seg.end;
 }
 
+/// The bytes of a number's, a vector's or a matrix's doubles (memo keys).
+std::string bytes_of(double v) { return std::string(reinterpret_cast<const char*>(&v), sizeof v); }
+template <class M>
+std::string bytes_of(const Eigen::PlainObjectBase<M>& m) {
+  return std::string(reinterpret_cast<const char*>(m.data()), sizeof(typename M::Scalar) * static_cast<size_t>(m.size()));
+}
+
 bool depends_on_target(const sim::PoseSpec* p) { return p && p->frame == sim::PoseSpec::Frame::kTarget; }
 
 size_t segment_of_sample(const sim::Demonstration& d, int sample) {
@@ -228,24 +235,48 @@ bool move_is_fixed(const sim::TaskSpec& task, const sim::Demonstration& d, size_
 /// Rollouts kept in memory [bytes of samples]: the paper suite's largest task has 34 MB of
 /// distinct rollouts, so a task's rollouts stay while its episodes run.
 constexpr std::size_t kRolloutCacheBytes = std::size_t{48} << 20;
+/// Followed hand paths kept in memory [bytes of configurations]: the plans of one target (every
+/// session, method, database and guard, which a suite runs one after another) hold a few MB.
+constexpr std::size_t kPathCacheBytes = std::size_t{32} << 20;
+
+/// The arm's IK rule along a hand path (ArmIk::follow, sample by sample): the configurations,
+/// and the first sample it could not follow within kIkPositionTol / kIkOrientationTol (-1: none)
+/// with its residuals.
+struct FollowedPath {
+  Eigen::MatrixXd q;  ///< n_joints x samples
+  int first_miss = -1;
+  double position_residual = 0.0, orientation_residual = 0.0;
+};
 
 using RolloutMemo = SharedMemo<Trajectory>;
+using PathMemo = SharedMemo<FollowedPath>;
+using HoldMemo = SharedMemo<std::optional<Eigen::VectorXd>>;
+
+/// The IK of the arm's rule (ArmIk), as functions of their inputs: the followed hand paths and
+/// the configurations that hold a joint-space move's end (ArmIk::nearest), of recent distinct
+/// inputs. They depend on the chain and the time step alone, not on the task.
+struct ArmMemos {
+  PathMemo paths{kPathCacheBytes, [](const FollowedPath& f) { return sizeof(double) * static_cast<std::size_t>(f.q.size()); }};
+  HoldMemo holds{kPathCacheBytes / 8, [](const std::optional<Eigen::VectorXd>& q) { return sizeof(double) * static_cast<std::size_t>(q ? q->size() + 1 : 1); }};
+};
 
 /// What the runners of one task, scene and demonstration set share: the outcome of each
-/// distinct plan, and (maybe with other tasks) the rollouts of recent distinct DMPs.
+/// distinct plan, and (maybe with other tasks) the rollouts of recent distinct DMPs and the IK.
 class EpisodeCache {
  public:
-  explicit EpisodeCache(std::shared_ptr<RolloutMemo> r) : rollouts(std::move(r)) {}
+  EpisodeCache(std::shared_ptr<RolloutMemo> r, std::shared_ptr<ArmMemos> a) : rollouts(std::move(r)), arm(std::move(a)) {}
   SharedMemo<Outcome> outcomes;
   const std::shared_ptr<RolloutMemo> rollouts;
+  const std::shared_ptr<ArmMemos> arm;
 };
 
 std::shared_ptr<EpisodeCache> make_episode_cache(const std::shared_ptr<EpisodeCache>& share_rollouts_with) {
-  return std::make_shared<EpisodeCache>(
-      share_rollouts_with ? share_rollouts_with->rollouts
-                          : std::make_shared<RolloutMemo>(kRolloutCacheBytes, [](const Trajectory& t) {
-                              return sizeof(double) * static_cast<std::size_t>(t.t.size() + t.values.size());
-                            }));
+  if (share_rollouts_with) return std::make_shared<EpisodeCache>(share_rollouts_with->rollouts, share_rollouts_with->arm);
+  return std::make_shared<EpisodeCache>(std::make_shared<RolloutMemo>(kRolloutCacheBytes,
+                                                                      [](const Trajectory& t) {
+                                                                        return sizeof(double) * static_cast<std::size_t>(t.t.size() + t.values.size());
+                                                                      }),
+                                        std::make_shared<ArmMemos>());
 }
 
 struct EpisodeRunner::Impl {
@@ -306,7 +337,7 @@ struct EpisodeRunner::Impl {
   /// The rollout of `dmp` over its duration at step `dt`, from the shared cache when there is one.
   Trajectory rollout(const dmp::DmpParams& dmp, double dt) const {
     if (!cache) return dmp::rollout(dmp, dt, dmp.tau);
-    const std::string key = dmp::to_bytes(dmp) + std::string(reinterpret_cast<const char*>(&dt), sizeof dt);
+    const std::string key = dmp::to_bytes(dmp) + bytes_of(dt);
     return *cache->rollouts->get(key, [&] { return dmp::rollout(dmp, dt, dmp.tau); }, [](const Trajectory& t) { return t; });
   }
 
@@ -332,30 +363,72 @@ struct EpisodeRunner::Impl {
   }
 
   /// Follows the hand path `rows` from q by the arm's IK rule, appending to `joints`; the first
-  /// sample the arm cannot follow goes into the plan's ik verdict.
+  /// sample the arm cannot follow goes into the plan's ik verdict. With a cache, a path already
+  /// followed from the same q in the same posture is not followed again (ArmIk::follow is a
+  /// function of its inputs; a path another runner is following is waited for: a few ms).
   void follow(const std::vector<Eigen::RowVectorXd>& rows, size_t from, Eigen::VectorXd& q, std::vector<Eigen::VectorXd>& joints,
               TaskPlan& p) {
     const Clock::time_point t0 = Clock::now();
-    for (size_t k = from; k < rows.size(); ++k) {
-      const kinematics::IkStatus st = arm.follow(pose_of(rows[k]), q, q);
-      if (p.ik_reason.empty() && (st.position_residual > kIkPositionTol || st.orientation_residual > kIkOrientationTol)) {
+    const auto trace = [&] {
+      FollowedPath f;
+      f.q.resize(chain.n_joints(), static_cast<Eigen::Index>(rows.size() - from));
+      Eigen::VectorXd at = q;
+      for (size_t k = from; k < rows.size(); ++k) {
+        const kinematics::IkStatus st = arm.follow(pose_of(rows[k]), at, at);
+        f.q.col(static_cast<Eigen::Index>(k - from)) = at;
+        if (f.first_miss < 0 && (st.position_residual > kIkPositionTol || st.orientation_residual > kIkOrientationTol)) {
+          f.first_miss = static_cast<int>(k - from);
+          f.position_residual = st.position_residual;
+          f.orientation_residual = st.orientation_residual;
+        }
+      }
+      return f;
+    };
+    std::optional<FollowedPath> followed;
+    if (!cache) {
+      followed = trace();
+    } else {
+      std::string key = bytes_of(dt()) + bytes_of(arm.posture()) + bytes_of(q);
+      key.reserve(key.size() + (rows.size() - from) * 7 * sizeof(double));
+      for (size_t k = from; k < rows.size(); ++k) key += bytes_of(rows[k]);
+      followed = cache->arm->paths.get(key, trace, [](const FollowedPath& f) { return f; });
+    }
+    const FollowedPath& f = *followed;
+    for (Eigen::Index k = 0; k < f.q.cols(); ++k) {
+      if (k == f.first_miss && p.ik_reason.empty()) {
         std::string pinned;
         for (int j = 0; j < chain.n_joints(); ++j) {
-          if (q(j) <= chain.lower_limits()(j) + 1e-6 || q(j) >= chain.upper_limits()(j) - 1e-6) {
+          if (f.q(j, k) <= chain.lower_limits()(j) + 1e-6 || f.q(j, k) >= chain.upper_limits()(j) - 1e-6) {
             pinned += (pinned.empty() ? "" : ", ") + chain.joints()[j].name;
           }
         }
         const std::string where = "sample " + std::to_string(joints.size()) + " (t = " +
                                   format_sig(static_cast<double>(joints.size()) * dt(), 4) + " s): residual " +
-                                  format_sig(st.position_residual, 4) + " m, " + format_sig(st.orientation_residual, 4) + " rad";
+                                  format_sig(f.position_residual, 4) + " m, " + format_sig(f.orientation_residual, 4) + " rad";
         p.ik_reason = pinned.empty() ? "ik" : "joint-limit";
         p.ik_fail_sample = static_cast<int>(joints.size());
         p.ik_detail = pinned.empty() ? "the arm cannot follow the plan at " + where
                                      : "the arm reaches its joint limits (" + pinned + ") at " + where;
       }
-      joints.push_back(q);
+      joints.push_back(f.q.col(k));
     }
+    if (f.q.cols() > 0) q = f.q.col(f.q.cols() - 1);
     p.ik_ms += ms_since(t0);
+  }
+
+  /// Of the configurations that hold `pose`, the one nearest to `seed`, in the posture of `seed`
+  /// (ArmIk::nearest; from the cache as follow() is). Leaves the arm's posture as it was.
+  std::optional<Eigen::VectorXd> nearest(const Eigen::Isometry3d& pose, const Eigen::VectorXd& seed) {
+    const Eigen::VectorXd posture = arm.posture();
+    const auto solve = [&] {
+      arm.set_posture(seed);
+      std::optional<Eigen::VectorXd> held = arm.nearest(pose, seed);
+      arm.set_posture(posture);
+      return held;
+    };
+    if (!cache) return solve();
+    const std::string key = bytes_of(dt()) + bytes_of(seed) + bytes_of(Eigen::Matrix4d(pose.matrix()));
+    return *cache->arm->holds.get(key, solve, [](const std::optional<Eigen::VectorXd>& q) { return q; });
   }
 
   double dt() const { return demos.front().tool.dt(); }
@@ -429,9 +502,7 @@ struct EpisodeRunner::Impl {
           goal = realised->joints.values.row(realised_moves[m].last).transpose();
         } else if (end) {
           const Clock::time_point t_ik = Clock::now();
-          arm.set_posture(seed);
-          const std::optional<Eigen::VectorXd> held = arm.nearest(sim::nominal_pose(task, *end, target, home), seed);
-          arm.set_posture(posture);
+          const std::optional<Eigen::VectorXd> held = nearest(sim::nominal_pose(task, *end, target, home), seed);
           out.ik_ms += ms_since(t_ik);
           if (held) {
             goal = *held;
@@ -758,11 +829,11 @@ struct EpisodeRunner::Impl {
 
   /// The joint plan's bytes (samples, events, segments) and the target that places the objects.
   static std::string plan_key(const TaskPlan& p, const Eigen::Vector3d& target) {
-    std::string key(reinterpret_cast<const char*>(p.joints.data()), sizeof(double) * static_cast<size_t>(p.joints.size()));
+    std::string key = bytes_of(p.joints);
     for (const sim::DemoEvent& e : p.events) key += e.name + "@" + std::to_string(e.sample) + ";";
     for (int e : p.segment_end) key += std::to_string(e) + ",";
     key += "k" + std::to_string(p.key_sample);
-    return key + "#" + std::string(reinterpret_cast<const char*>(target.data()), sizeof(double) * 3);
+    return key + "#" + bytes_of(Eigen::Vector3d(target));
   }
 
   Outcome execute(const TaskPlan& p, const Eigen::Vector3d& target) {

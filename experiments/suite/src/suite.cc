@@ -142,9 +142,8 @@ journal::RowCheck row_check(const std::vector<Episode>& episodes, const std::vec
   };
 }
 
-/// Which shard of `shards` (1..shards) runs each episode (shard_order()).
-std::vector<int> shard_of(const SuiteSpec& suite, const std::vector<Episode>& episodes, int shards) {
-  const std::vector<long> order = shard_order(suite, episodes);
+/// Which shard of `shards` (1..shards) runs each episode, by index, from shard_order().
+std::vector<int> shard_of(const std::vector<long>& order, int shards) {
   const long n = static_cast<long>(order.size());
   std::vector<int> of(order.size());
   int shard = 1;
@@ -876,7 +875,9 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
   check_size(suite, o.shards);
   const std::vector<Episode> episodes = enumerate(suite);
   const long n = static_cast<long>(episodes.size());
-  const std::vector<int> shard_of_episode = shard_of(suite, episodes, o.shards);
+  // the shard's episodes, run in shard_order(): those that share plans one after another
+  const std::vector<long> order = shard_order(suite, episodes);
+  const std::vector<int> shard_of_episode = shard_of(order, o.shards);
   std::vector<bool> held(episodes.size());
   for (size_t i = 0; i < episodes.size(); ++i) held[i] = shard_of_episode[i] == o.shard;
   const Fingerprint fp = fingerprint(suite);
@@ -893,7 +894,7 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
   refuse_linked_outputs(o.out);
   const auto missing = [&] {
     std::vector<long> todo;
-    for (long i = 0; i < n; ++i) {
+    for (long i : order) {
       if (held[size_t(i)] && (!journal || !journal->rows.count(i))) todo.push_back(i);
     }
     return todo;
@@ -944,38 +945,46 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
   const int timings = io::open_for_append(io::path_under(o.out, "timings.csv"));
   std::mutex io_mutex;
   std::set<std::string> method_errors;  // methods whose first method-error was said (under io_mutex)
-  std::atomic<size_t> next{0};
+  size_t next = 0;  // the next of the phase's episodes (under io_mutex)
   std::string failure;
   ui::Progress progress("run " + suite.name, todo.size(), o.progress_tty);
   g_interrupted = 0;
   std::optional<SignalHandlers> handlers(std::in_place);
   // an episode whose plan another worker is executing right now waits in `deferred` (instead
-  // of its worker) until the list is done
-  std::deque<long> deferred;
+  // of its worker), with the count of the phase's episodes started then, and is tried again
+  // kRetryAfter episodes later (planned again: its IK is still in the runners' memo), or
+  // waited for once the phase's episodes are all started
+  constexpr size_t kRetryAfter = 8;
+  std::deque<std::pair<long, size_t>> deferred;
   std::vector<long> phase;  // the episodes of the demonstrator seed that runs now
   const auto worker = [&]() {
     std::map<std::pair<std::string, bool>, std::unique_ptr<episode::EpisodeRunner>> runners;  // (task, on the plant)
     try {
       while (!g_interrupted) {
         long i = -1;
-        const size_t j = next++;
-        if (j < phase.size()) {
-          i = phase[j];
-        } else {
+        bool wait = false;
+        {
           std::lock_guard<std::mutex> lock(io_mutex);
-          if (deferred.empty() || !failure.empty()) break;
-          i = deferred.front();
-          deferred.pop_front();
+          if (!failure.empty()) break;
+          if (!deferred.empty() && (next >= phase.size() || next - deferred.front().second >= kRetryAfter)) {
+            i = deferred.front().first;
+            wait = next >= phase.size();
+            deferred.pop_front();
+          } else if (next < phase.size()) {
+            i = phase[next++];
+          } else {
+            break;
+          }
         }
         const Episode& e = episodes[static_cast<size_t>(i)];
         auto& runner = runners[{e.task, e.session == 3}];
         if (!runner) runner = settings.runner(e, true);
         const std::optional<episode::EpisodeResult> result =
-            j < phase.size() ? runner->try_run_at(e.spec, settings.target(e), e.target, settings.truth(e))
-                            : runner->run_at(e.spec, settings.target(e), e.target, settings.truth(e));
+            wait ? runner->run_at(e.spec, settings.target(e), e.target, settings.truth(e))
+                 : runner->try_run_at(e.spec, settings.target(e), e.target, settings.truth(e));
         if (!result) {
           std::lock_guard<std::mutex> lock(io_mutex);
-          deferred.push_back(i);
+          deferred.emplace_back(i, next);
           continue;
         }
         const episode::EpisodeResult& r = *result;
@@ -1004,7 +1013,8 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
     }
   };
   // one seed at a time: its runners (a MuJoCo state each), demonstrations and outcomes go when
-  // its episodes are done (nothing is shared across seeds but the rollouts, so nothing changes)
+  // its episodes are done (nothing is shared across seeds but the rollouts and the IK, functions
+  // of their inputs, so nothing changes)
   std::map<std::uint64_t, std::vector<long>> by_seed;
   for (long i : todo) by_seed[episodes[static_cast<size_t>(i)].seed].push_back(i);
   for (auto& [seed, ids] : by_seed) {
@@ -1088,7 +1098,7 @@ void merge(const SuiteSpec& suite, const std::vector<std::string>& dirs, const s
   if (static_cast<long>(all.size()) != n) {
     const std::string& split = headers.front().shard;
     const int shards = std::stoi(split.substr(split.find('/') + 1));
-    const std::vector<int> of = shard_of(suite, episodes, shards);
+    const std::vector<int> of = shard_of(shard_order(suite, episodes), shards);
     long a = 0;
     while (all.count(a)) ++a;
     long b = a;  // the missing episodes from a on, of a's shard

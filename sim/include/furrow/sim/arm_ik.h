@@ -51,6 +51,7 @@ class ArmIk {
   const kinematics::Chain& chain() const { return ik_.chain(); }
   /// The posture the null space leans toward.
   void set_posture(const Eigen::VectorXd& posture) { ik_.set_posture(posture); }
+  const Eigen::VectorXd& posture() const { return ik_.posture(); }
   /// One sample of a path from `previous`: the pose exactly if the arm can hold it, else the
   /// position first with the wrist giving. `q` may alias `previous`.
   kinematics::IkStatus follow(const Eigen::Isometry3d& pose, const Eigen::VectorXd& previous, Eigen::VectorXd& q);
