@@ -152,12 +152,13 @@ struct EpisodeResult {
   sim::ExecutionResult execution;  ///< the run (empty when not executed)
 };
 
-/// The outcomes of distinct plans and the rollouts of recent distinct DMPs, shared by runners
-/// across threads (thread-safe).
+/// The outcomes of distinct plans, and the rollouts of recent distinct DMPs and the arm's IK
+/// along recent distinct hand paths, shared by runners across threads (thread-safe).
 class EpisodeCache;
 /// A cache for the runners of one task, scene and demonstration set. `share_rollouts_with`
-/// (optional): keep the rollouts in that cache's memory budget instead (a DMP's rollout
-/// depends on the DMP alone, so every task of a suite can share them).
+/// (optional): keep the rollouts and the IK in that cache's memory budget instead (a rollout
+/// depends on the DMP alone, the IK on the chain and its inputs, so every task of a suite with
+/// one chain can share them).
 std::shared_ptr<EpisodeCache> make_episode_cache(const std::shared_ptr<EpisodeCache>& share_rollouts_with = nullptr);
 
 /// A task's demonstrations by target id, shared read-only by the runners of several workers.
@@ -197,8 +198,10 @@ class EpisodeRunner {
   /// Plans, maps onto the robot, executes and judges the episode at grid target `target_id`.
   EpisodeResult run(const MethodSpec& spec, int target_id);
 
-  /// Look up (and store) every DMP rollout and every plan's outcome in `cache`: a DMP already
-  /// rolled out (the same bytes) is not rolled out again, and a plan already run (the same bytes
+  /// Look up (and store) every DMP rollout, every hand path the arm's IK follows, every
+  /// joint-space end it holds and every plan's outcome in `cache`: a DMP already rolled out (the
+  /// same bytes) is not rolled out again, a hand path already followed from the same start in
+  /// the same posture is not followed again, and a plan already run (the same bytes
   /// at the same target, e.g. conventional-db choosing the same demo for several database sizes,
   /// or a guard that clamps nothing) is not run again. The results are those without the cache.
   /// Share one cache among the runners of one task, scene and demonstration set only. Cached
