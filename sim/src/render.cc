@@ -181,10 +181,21 @@ constexpr int kQualitySamples = 4;  // MSAA samples of the quality preset
 // cannot show
 constexpr int kQualityShadowSize = 1024;
 
+// Debian 12's OSMesa (Mesa 22.3, llvmpipe) signals a frame's fence from its rasterizer threads
+// while the thread that waited on it may already have freed it: ThreadSanitizer reports the race
+// in libOSMesa, and two rendering threads crashed there with SIGSEGV under load (furrow run
+// --render sample in 2 of 3 full test runs one day). furrow renders in parallel itself, a thread
+// per episode, so each rendering thread rasterizes its own frames (LP_NUM_THREADS=0, unless it is
+// set), from static initialisation: before main starts any thread or Mesa reads it.
+[[maybe_unused]] const bool kOneRasterizerThread = ::setenv("LP_NUM_THREADS", "0", 0) == 0;
+
 // MuJoCo loads its GL entry points (GLAD) in the first mjr_makeContext of the process, and
 // Mesa's context creation is not documented as reentrant: creating and destroying contexts is
-// serialised. Rendering itself runs in parallel, each thread on its own context.
-std::mutex& gl_setup_mutex() {
+// serialised. So is drawing: two threads drawing at once, each on its own context, crash in
+// libOSMesa inside mjr_overlay's text (under ThreadSanitizer at the first frames of
+// `furrow run --render sample --jobs 2`, with LP_NUM_THREADS=0 as well; with --jobs 1 it renders
+// on). The episodes' simulation between frames still runs in parallel.
+std::mutex& gl_mutex() {
   static std::mutex m;
   return m;
 }
@@ -227,7 +238,7 @@ struct OffscreenRenderer::Impl {
     mjr_defaultContext(&context);
   }
   ~Impl() {
-    std::lock_guard<std::mutex> lock(gl_setup_mutex());
+    std::lock_guard<std::mutex> lock(gl_mutex());
     if (context_made) {
       OSMesaMakeCurrent(gl, gl_buffer.data(), GL_UNSIGNED_BYTE, buffer_width(), buffer_height());
       mjr_freeContext(&context);
@@ -289,7 +300,7 @@ OffscreenRenderer::OffscreenRenderer(const ModelPtr& model, int width, int heigh
   }
   check_gl_enabled();
 
-  std::lock_guard<std::mutex> lock(gl_setup_mutex());
+  std::lock_guard<std::mutex> lock(gl_mutex());
   // software GL context: RGBA, 24-bit depth, 8-bit stencil, 8-bit accumulation
   impl_->gl = OSMesaCreateContextExt(GL_RGBA, 24, 8, 8, nullptr);
   if (!impl_->gl) {
@@ -353,6 +364,7 @@ RgbImage OffscreenRenderer::render(const mjData* d, const CameraView& camera, co
     cam.fixedcamid = camera_id(impl_->model, camera.name);
   }
 
+  std::lock_guard<std::mutex> lock(gl_mutex());
   impl_->make_current();
   mjvScene& scn = impl_->scene;
   mjv_updateScene(m, const_cast<mjData*>(d), &impl_->option, nullptr, &cam, mjCAT_ALL, &scn);
@@ -382,6 +394,7 @@ RgbImage OffscreenRenderer::render(const mjData* d, const CameraView& camera, co
 
 RgbImage OffscreenRenderer::render_text(const OverlayText& text, int w, int h) {
   impl_->check_viewport(w, h);
+  std::lock_guard<std::mutex> lock(gl_mutex());
   impl_->make_current();
   const mjrRect viewport = {0, 0, w, h};
   mjr_rectangle(viewport, 0.12f, 0.12f, 0.14f, 1.0f);
@@ -391,7 +404,7 @@ RgbImage OffscreenRenderer::render_text(const OverlayText& text, int w, int h) {
 
 std::string probe_gl_renderer() {
   check_gl_enabled();
-  std::lock_guard<std::mutex> lock(gl_setup_mutex());
+  std::lock_guard<std::mutex> lock(gl_mutex());
   OSMesaContext gl = OSMesaCreateContextExt(GL_RGBA, 24, 8, 8, nullptr);
   if (!gl) throw furrow::Error("offscreen rendering unavailable: OSMesaCreateContextExt failed (libosmesa6)");
   std::vector<unsigned char> buffer(16 * 16 * 4);
