@@ -427,7 +427,7 @@ struct EpisodeRunner::Impl {
       return held;
     };
     if (!cache) return solve();
-    const std::string key = bytes_of(dt()) + bytes_of(seed) + bytes_of(Eigen::Matrix4d(pose.matrix()));
+    const std::string key = bytes_of(dt()) + bytes_of(seed) + bytes_of(pose.matrix());
     return *cache->arm->holds.get(key, solve, [](const std::optional<Eigen::VectorXd>& q) { return q; });
   }
 
@@ -833,7 +833,7 @@ struct EpisodeRunner::Impl {
     for (const sim::DemoEvent& e : p.events) key += e.name + "@" + std::to_string(e.sample) + ";";
     for (int e : p.segment_end) key += std::to_string(e) + ",";
     key += "k" + std::to_string(p.key_sample);
-    return key + "#" + bytes_of(Eigen::Vector3d(target));
+    return key + "#" + bytes_of(target);
   }
 
   Outcome execute(const TaskPlan& p, const Eigen::Vector3d& target) {
