@@ -137,6 +137,11 @@ cases:
   input: task/unknown_key.yaml
   args: demos --task {in}/task/unknown_key.yaml --out {out}/demos
   expect: ["task/unknown_key.yaml:15", "key 'speed'", "unknown key"]
+- name: task_is_a_folder
+  kind: task
+  input: task
+  args: demos --task {in}/task --out {out}/demos
+  expect: ["bad_inputs/task: cannot open file (a folder, not a file)"]
 - name: task_missing_scene_file
   kind: task
   input: task/missing_scene_file.yaml

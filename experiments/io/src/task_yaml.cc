@@ -293,9 +293,11 @@ dmp::FitMethod read_fit(const YamlReader& r, const YAML::Node& node, const std::
 }
 
 sim::TaskSpec load_task_by_name(const std::string& name_or_path) {
-  if (io::path_exists(name_or_path)) return load_task(name_or_path);
+  // a name first: a file or folder of that name where furrow runs (demos written to ./seeding)
+  // never stands in for the task
   const std::string named = std::string(FURROW_MODEL_DIR) + "/tasks/" + name_or_path + ".yaml";
-  if (io::path_exists(named)) return load_task(named);
+  if (name_or_path.find('/') == std::string::npos && io::path_exists(named)) return load_task(named);
+  if (io::path_exists(name_or_path)) return load_task(name_or_path);
   std::string list;
   for (const std::string& n : task_names()) list += (list.empty() ? "" : ", ") + n;
   throw Error("task '" + name_or_path + "': no such file and no models/tasks/" + name_or_path +

@@ -36,6 +36,7 @@ void check_unique_keys(const YamlReader& r, const YAML::Node& node, const std::s
 
 YamlReader::YamlReader(const std::string& path) : path_(path) {
   if (!io::path_exists(path)) throw Error(path + ": cannot open file (no such file)");
+  if (std::filesystem::is_directory(path)) throw Error(path + ": cannot open file (a folder, not a file)");
   try {
     root_ = YAML::LoadFile(path);
   } catch (const YAML::ParserException& e) {

@@ -18,7 +18,7 @@ std::vector<std::string> task_names();
 /// Loads and validates a task file.
 sim::TaskSpec load_task(const std::string& path);
 
-/// A task by name (models/tasks/<name>.yaml) or by file path.
+/// A task by name (models/tasks/<name>.yaml), else by file path.
 sim::TaskSpec load_task_by_name(const std::string& name_or_path);
 
 /// The `fit:` of a task or suite file at `node`: lwr or ls (dmp::FitMethod).
