@@ -13,6 +13,7 @@
 #include "furrow/io/csv.h"
 #include "furrow/io/task_yaml.h"
 #include "furrow/suite/suite.h"
+#include "suite_results.h"  // report_markdown
 
 #include "test_util.h"
 
@@ -386,7 +387,7 @@ methods: [{method: proposed-2}]
 // `fit: lwr` runs the default's episodes; `fit: ls` plans other moves, and each of its rows is
 // what `furrow episode --fit ls` gives for that episode on its own (another code path: one
 // episode, its demonstrations recorded there). A task file's `fit:` is read, and the suite's
-// overrides it.
+// overrides it. report.md says which tasks were fitted by least squares, whichever file said so.
 TEST(Suite, ASuitesFitIsEveryTasksAndMatchesOneEpisodeWithFit) {
   const ScratchDir dir;
   const auto rows_of = [&](const std::string& fit) {
@@ -422,8 +423,37 @@ TEST(Suite, ASuitesFitIsEveryTasksAndMatchesOneEpisodeWithFit) {
   suite::SuiteSpec spec = suite::load_suite(dir.write("s.yaml", std::string(kTinySuite) + "fit: lwr\n"));
   spec.tasks = {ls_task};
   EXPECT_EQ(suite::suite_task(ls_task, spec).fit, dmp::FitMethod::kLwr);
+  const nlohmann::json summary = nlohmann::json::parse(read_file(dir.file("out-default/summary.json")));
+  const auto report_says_ls = [&] {
+    return suite::detail::report_markdown(spec, summary, {}, "").find("fitted by ridge least squares") != std::string::npos;
+  };
+  EXPECT_FALSE(report_says_ls()) << "the suite's fit: lwr";
   spec.fit.reset();
   EXPECT_EQ(suite::suite_task(ls_task, spec).fit, dmp::FitMethod::kLeastSquares);
+  EXPECT_TRUE(report_says_ls()) << "the task file's fit: ls, which a suite runs when it sets none";
+}
+
+// A task's name is the task of models/tasks, whatever the folder furrow runs in holds: here a
+// folder `seeding` (demos written with --out seeding) and a file `digging` that is not a task.
+// A path is still a path.
+TEST(Suite, ATaskNameIsTheModelsTaskWhateverTheWorkingFolderHolds) {
+  const ScratchDir dir;
+  std::filesystem::create_directories(dir.file("seeding"));
+  dir.write("digging", "task: [not a task\n");
+  const std::string episode = " episode --method replay --target-id 0 --json --task ";
+  const auto here = testing::run_command("cd " + dir.file("") + " && " + FURROW_BIN + episode + "seeding");
+  const auto elsewhere = run_furrow(episode + "seeding");
+  ASSERT_EQ(here.exit_code, 0) << here.output;
+  ASSERT_EQ(elsewhere.exit_code, 0) << elsewhere.output;
+  nlohmann::json a = nlohmann::json::parse(here.output), b = nlohmann::json::parse(elsewhere.output);
+  a.erase("time_ms");
+  b.erase("time_ms");
+  EXPECT_EQ(a, b) << "the same episode: models/tasks/seeding.yaml's";
+  const auto digging = testing::run_command("cd " + dir.file("") + " && " + FURROW_BIN + episode + "digging");
+  EXPECT_EQ(digging.exit_code, 0) << digging.output;
+  const auto path = testing::run_command("cd " + dir.file("") + " && " + FURROW_BIN + episode + "./digging");
+  EXPECT_EQ(path.exit_code, 2) << path.output;
+  EXPECT_NE(path.output.find("./digging:2: malformed YAML"), std::string::npos) << path.output;
 }
 
 void expect_bad_suite(const std::string& yaml, const std::string& fragment) {

@@ -307,6 +307,22 @@ std::string figures_section(const SuiteSpec& suite, const json& summary, bool gu
   return md.str() + "\n";
 }
 
+/// How the DMPs were fitted, when not by the paper's Eq. 6 for every task (a suite's `fit:`, or
+/// a task file's).
+std::string fit_note(const SuiteSpec& suite) {
+  std::vector<std::string> ls;
+  for (const std::string& name : suite.tasks) {
+    const sim::TaskSpec task = suite_task(name, suite);
+    if (task.fit == dmp::FitMethod::kLeastSquares) ls.push_back(task.name);
+  }
+  if (ls.empty()) return "";
+  if (ls.size() == suite.tasks.size()) {
+    return " Every DMP's weights were fitted by ridge least squares (`fit: ls`), not by the paper's Eq. 6.";
+  }
+  return " The DMP weights of " + io::join(ls, ", ") + " were fitted by ridge least squares (`fit: ls` in " +
+         (ls.size() > 1 ? "their task files" : "its task file") + "), the other tasks' by the paper's Eq. 6.";
+}
+
 }  // namespace
 
 std::string report_markdown(const SuiteSpec& suite, const json& summary, const std::vector<std::string>& plots,
@@ -324,10 +340,7 @@ std::string report_markdown(const SuiteSpec& suite, const json& summary, const s
      << seeds << "). Tables show the runs " << shown
      << "; every number, both guard settings and every seed included, is in `summary.json`, every episode in "
         "`episodes.csv`, timings and the machine in `timings.csv` and `manifest.json`."
-     << (suite.fit == dmp::FitMethod::kLeastSquares
-             ? " Every DMP's weights were fitted by ridge least squares (`fit: ls`), not by the paper's Eq. 6."
-             : "")
-     << "\n\n"
+     << fit_note(suite) << "\n\n"
      << "**How furrow differs from the paper by construction.** The paper's demonstrations came from one person "
         "guiding a real Tiago; furrow's come from a simulated demonstrator (`sim/demonstrator.h`: minimum-jerk "
         "hand paths, Fitts-law timing, seeded person-to-person jitter, one arm posture carried over the grid), "
