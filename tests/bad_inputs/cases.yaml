@@ -15,6 +15,11 @@ cases:
   input: csv/empty.csv
   args: dmp fit {in}/csv/empty.csv --out {out}/m.json
   expect: ["csv/empty.csv: empty file", "expected a header 't,<dof names>'"]
+- name: csv_is_a_folder
+  kind: csv
+  input: csv
+  args: dmp fit {in}/csv --out {out}/m.json
+  expect: ["bad_inputs/csv: cannot open file (a folder, not a file)"]
 - name: csv_header_not_t
   kind: csv
   input: csv/bad_header.csv

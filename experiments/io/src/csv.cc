@@ -61,8 +61,7 @@ std::string format_double(double value) {
 }
 
 Trajectory read_trajectory_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": cannot open file (" + std::strerror(errno) + ")");
+  std::ifstream in = open_for_reading(path);
   const auto fail = [&](int line, const std::string& what) {
     throw Error(path + ": line " + std::to_string(line) + ": " + what);
   };

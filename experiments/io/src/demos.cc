@@ -74,8 +74,7 @@ void write_demos(const std::string& dir, const sim::TaskSpec& task,
 
 std::vector<sim::Demonstration> read_demos(const std::string& dir, const sim::TaskSpec& task) {
   const std::string path = dir + "/index.csv";
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": cannot open file (" + std::strerror(errno) + ")");
+  std::ifstream in = open_for_reading(path);
   const std::vector<std::string> columns = {"target_id", "target_x", "target_y", "target_z",
                                             "joints_file", "tool_file", "duration_s", "segment_ends",
                                             "segment_names", "events", "key_sample", "moves"};

@@ -1,10 +1,9 @@
 #include "furrow/io/dmp_json.h"
 
-#include <cerrno>
-#include <cstring>
 #include <fstream>
 
 #include "furrow/io/csv.h"
+#include "furrow/io/files.h"
 #include "furrow/planner/error.h"
 
 namespace furrow::io {
@@ -168,8 +167,7 @@ void save_dmp(const std::string& path, const dmp::DmpParams& params) {
 }
 
 dmp::DmpParams load_dmp(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": cannot open file (" + std::strerror(errno) + ")");
+  std::ifstream in = open_for_reading(path);
   json j;
   try {
     in >> j;

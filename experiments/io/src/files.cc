@@ -152,9 +152,16 @@ bool resolves_inside(const std::string& path, const std::string& folder) {
   return end == f.end();
 }
 
+std::ifstream open_for_reading(const std::string& path, std::ios::openmode mode) {
+  std::ifstream in(path, mode);
+  if (!in) throw Error(path + ": cannot open file (" + std::strerror(errno) + ")");
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw Error(path + ": cannot open file (a folder, not a file)");
+  return in;
+}
+
 std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot read (" + std::strerror(errno) + ")");
+  std::ifstream in = open_for_reading(path, std::ios::binary);
   std::stringstream text;
   text << in.rdbuf();
   return text.str();

@@ -35,10 +35,9 @@ void check_unique_keys(const YamlReader& r, const YAML::Node& node, const std::s
 }  // namespace
 
 YamlReader::YamlReader(const std::string& path) : path_(path) {
-  if (!io::path_exists(path)) throw Error(path + ": cannot open file (no such file)");
-  if (std::filesystem::is_directory(path)) throw Error(path + ": cannot open file (a folder, not a file)");
+  std::ifstream in = io::open_for_reading(path);
   try {
-    root_ = YAML::LoadFile(path);
+    root_ = YAML::Load(in);
   } catch (const YAML::ParserException& e) {
     throw Error(path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
   } catch (const YAML::Exception& e) {

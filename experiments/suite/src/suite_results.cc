@@ -241,8 +241,7 @@ nlohmann::json amplification(const SuiteSpec& suite) {
 }  // namespace detail
 
 nlohmann::json baseline_from_summary(const std::string& summary_path) {
-  std::ifstream in(summary_path);
-  if (!in) throw Error(summary_path + ": cannot open file (" + std::strerror(errno) + ")");
+  std::ifstream in = io::open_for_reading(summary_path);
   const nlohmann::json summary = nlohmann::json::parse(in);
   nlohmann::json baseline;
   baseline["tolerance_episodes"] = 0;  // runs are deterministic on one machine

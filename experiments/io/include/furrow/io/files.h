@@ -5,6 +5,7 @@
 /// folders that are furrow's, and no output written over an input. Every refusal is a
 /// furrow::Error (exit code 2) naming the path or field and the value.
 
+#include <fstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -52,6 +53,10 @@ void check_output_folder(const std::string& dir, const std::vector<std::pair<std
 
 /// Whether `path` (existing) resolves to a file inside `folder` (symbolic links resolved).
 bool resolves_inside(const std::string& path, const std::string& folder);
+
+/// `path` opened for reading. \throws furrow::Error naming it: "PATH: cannot open file (why)",
+/// a folder among the reasons (an ifstream opens one and reads nothing).
+std::ifstream open_for_reading(const std::string& path, std::ios::openmode mode = std::ios::in);
 
 /// The bytes of a file. \throws furrow::Error naming it.
 std::string read_text(const std::string& path);
