@@ -30,4 +30,12 @@ std::vector<int> Trajectory::position_columns() const {
   return columns;
 }
 
+Trajectory Trajectory::rows(int first, int last) const {
+  Trajectory out;
+  out.names = names;
+  out.t = t.segment(first, last - first + 1).array() - t(first);
+  out.values = values.middleRows(first, last - first + 1);
+  return out;
+}
+
 }  // namespace furrow

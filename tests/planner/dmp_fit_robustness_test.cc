@@ -31,14 +31,6 @@ constexpr double kExcursionFloor = 1e-3;
 constexpr double kWeightFactor = 3.0;
 constexpr int kKernels = 50;  // episode::MethodSpec's default
 
-Trajectory slice(const Trajectory& traj, int a, int b) {
-  Trajectory out;
-  out.names = traj.names;
-  out.t = traj.t.segment(a, b - a + 1).array() - traj.t(a);
-  out.values = traj.values.middleRows(a, b - a + 1);
-  return out;
-}
-
 /// The DMP-fitted pieces of a demonstration: its moves, in joint space or tool space, as the
 /// episode runner fits them.
 std::vector<Trajectory> pieces(const sim::Demonstration& d) {
@@ -49,7 +41,7 @@ std::vector<Trajectory> pieces(const sim::Demonstration& d) {
   std::vector<Trajectory> out;
   int a = 0;
   for (const sim::DemoMove& m : moves) {
-    out.push_back(slice(m.joint_space ? d.joints : d.tool, a, m.last));
+    out.push_back((m.joint_space ? d.joints : d.tool).rows(a, m.last));
     a = m.last;
   }
   return out;

@@ -60,6 +60,18 @@ DmpParams retargeted(DmpParams p, double y0, double g) {
   return p;
 }
 
+// Trajectory::rows: the samples first..last, exactly, with the time shifted to start at 0.
+TEST(Trajectory, RowsAreTheSamplesAsTheyAreWithTimeFromZero) {
+  const Trajectory demo = smooth_demo(Eigen::Vector2d(0.1, -0.2), Eigen::Vector2d(0.4, 0.3), 0.05, 1.0, 0.01);
+  const Trajectory part = demo.rows(20, 60);
+  ASSERT_EQ(part.n_samples(), 41);
+  EXPECT_EQ(part.names, demo.names);
+  EXPECT_EQ(part.values, demo.values.middleRows(20, 41));
+  EXPECT_EQ(part.t(0), 0.0);
+  for (int k = 0; k < part.n_samples(); ++k) EXPECT_EQ(part.t(k), demo.t(20 + k) - demo.t(20)) << k;
+  EXPECT_EQ(demo.rows(0, demo.n_samples() - 1).values, demo.values);
+}
+
 TEST(Basis, CentresEquallySpacedInTimeAndHalfHeightCrossing) {
   const double alpha_x = alpha_x_for(0.01);
   const Basis b = Basis::equally_spaced_in_time(10, alpha_x);

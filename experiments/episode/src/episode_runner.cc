@@ -43,15 +43,6 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-/// Rows [a, b] of `traj`, with time starting at 0.
-Trajectory slice(const Trajectory& traj, int a, int b) {
-  Trajectory out;
-  out.names = traj.names;
-  out.t = traj.t.segment(a, b - a + 1).array() - traj.t(a);
-  out.values = traj.values.middleRows(a, b - a + 1);
-  return out;
-}
-
 int segment_start(const std::vector<int>& ends, size_t s) { return s == 0 ? 0 : ends[s - 1]; }
 
 }  // namespace
@@ -321,7 +312,7 @@ struct EpisodeRunner::Impl {
     int a = 0;
     for (const sim::DemoMove& m : moves_of(task, d)) {
       try {
-        moves.push_back(dmp::fit(slice(m.joint_space ? d.joints : d.tool, a, m.last), config));
+        moves.push_back(dmp::fit((m.joint_space ? d.joints : d.tool).rows(a, m.last), config));
       } catch (const dmp::DegenerateDofError& e) {
         throw dmp::DegenerateDofError("segment '" + task.segments[segment_of_sample(d, m.last)].name +
                                           "' of the demonstration at target " + std::to_string(id) + ": " + e.what(),

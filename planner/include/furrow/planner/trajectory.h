@@ -27,6 +27,8 @@ struct Trajectory {
   int orientation_column() const;
   /// Indices of the position-like columns (every column outside the quaternion block).
   std::vector<int> position_columns() const;
+  /// Samples first..last (inclusive), their time starting at 0.
+  Trajectory rows(int first, int last) const;
 };
 
 }  // namespace furrow
