@@ -183,10 +183,11 @@ constexpr int kQualityShadowSize = 1024;
 
 // Debian 12's OSMesa (Mesa 22.3, llvmpipe) signals a frame's fence from its rasterizer threads
 // while the thread that waited on it may already have freed it: ThreadSanitizer reports the race
-// in libOSMesa, and two rendering threads crashed there with SIGSEGV under load (furrow run
-// --render sample in 2 of 3 full test runs one day). So the thread that draws rasterizes its
-// frames itself (LP_NUM_THREADS=0, unless it is set), set in static initialisation: before main
-// starts any thread or Mesa reads it.
+// in libOSMesa, with one drawing thread as with two (LP_NUM_THREADS=2, furrow run --render all
+// --jobs 1 and 2). So the thread that draws rasterizes its frames itself (LP_NUM_THREADS=0,
+// unless it is set), set in static initialisation: before main starts any thread or Mesa reads
+// it. A suite rendered on 2 threads then takes about 1.25x as long as with llvmpipe's threads
+// (README, Rendering).
 [[maybe_unused]] const bool kOneRasterizerThread = ::setenv("LP_NUM_THREADS", "0", 0) == 0;
 
 // MuJoCo loads its GL entry points (GLAD) in the first mjr_makeContext of the process, and
