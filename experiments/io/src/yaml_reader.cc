@@ -2,7 +2,7 @@
 
 #include <charconv>
 #include <cmath>
-#include <filesystem>
+#include <fstream>
 
 #include "furrow/io/csv.h"
 #include "furrow/io/files.h"

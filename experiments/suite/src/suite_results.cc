@@ -2,9 +2,7 @@
 #include "suite_results.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <fstream>
 #include <limits>
 #include <tuple>
