@@ -640,7 +640,7 @@ cases:
       workspace_guard: [false]
       methods: [{method: proposed-2}]
   args: run {files}/s.yaml --out {out}/r
-  expect: ["s.yaml:3", "key 'tasks'", "got 'seeding;touch"]
+  expect: ["s.yaml:3", "key 'tasks'", "no such task file", "seeding;touch"]
 - name: inject_out_folder_with_command_substitution
   kind: inject
   input: suite/unknown_task.yaml

@@ -2,6 +2,7 @@
 // journal, Ctrl-C); session 1's derived rows; session 3 on the plant; the schema of every output;
 // `furrow report`; bad suite files.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <csignal>
@@ -421,15 +422,15 @@ TEST(Suite, ASuitesFitIsEveryTasksAndMatchesOneEpisodeWithFit) {
   const std::string ls_task = dir.write("seeding-ls.yaml", task + "fit: ls\n");
   EXPECT_EQ(io::load_task(ls_task).fit, dmp::FitMethod::kLeastSquares);
   suite::SuiteSpec spec = suite::load_suite(dir.write("s.yaml", std::string(kTinySuite) + "fit: lwr\n"));
-  spec.tasks = {ls_task};
-  EXPECT_EQ(suite::suite_task(ls_task, spec).fit, dmp::FitMethod::kLwr);
+  spec.task_files = {{"seeding", ls_task}};  // as a suite's own task file
+  EXPECT_EQ(suite::suite_task("seeding", spec).fit, dmp::FitMethod::kLwr);
   const nlohmann::json summary = nlohmann::json::parse(read_file(dir.file("out-default/summary.json")));
   const auto report_says_ls = [&] {
     return suite::detail::report_markdown(spec, summary, {}, "").find("fitted by ridge least squares") != std::string::npos;
   };
   EXPECT_FALSE(report_says_ls()) << "the suite's fit: lwr";
   spec.fit.reset();
-  EXPECT_EQ(suite::suite_task(ls_task, spec).fit, dmp::FitMethod::kLeastSquares);
+  EXPECT_EQ(suite::suite_task("seeding", spec).fit, dmp::FitMethod::kLeastSquares);
   EXPECT_TRUE(report_says_ls()) << "the task file's fit: ls, which a suite runs when it sets none";
 }
 
@@ -454,6 +455,91 @@ TEST(Suite, ATaskNameIsTheModelsTaskWhateverTheWorkingFolderHolds) {
   const auto path = testing::run_command("cd " + dir.file("") + " && " + FURROW_BIN + episode + "./digging");
   EXPECT_EQ(path.exit_code, 2) << path.output;
   EXPECT_NE(path.output.find("./digging:2: malformed YAML"), std::string::npos) << path.output;
+}
+
+// A researcher's own task in a suite: a task file in the suite's folder (models' seeding under
+// another name, so that its demonstrator draws demonstrations of its own) runs as `furrow episode
+// --task FILE` runs it (two code paths: the suite's runners and the episode command), and the
+// results keep a copy of it: with the lab's folder gone, the shards resume, merge and report alone.
+TEST(Suite, ATaskFileOfOnesOwnRunsAsTheEpisodeCommandRunsItAndTheResultsKeepACopy) {
+  const ScratchDir dir;
+  std::filesystem::create_directories(dir.file("lab/tasks"));
+  std::string task = read_file(std::string(FURROW_MODEL_DIR) + "/tasks/seeding.yaml");
+  const size_t name_at = task.find("\ntask: seeding\n");
+  ASSERT_NE(name_at, std::string::npos);
+  task.replace(name_at, 15, "\ntask: sowing\n");
+  const std::string task_file = dir.write("lab/tasks/sowing.yaml", task);
+  const std::string suite = dir.write("lab/own.yaml", "suite: own\nsessions: [2]\ntasks: [tasks/sowing.yaml, digging]\n"
+                                                      "targets: [12]\ndemo_seeds: [1]\nworkspace_guard: [false]\n"
+                                                      "methods:\n  - {method: replay}\n  - {method: proposed-2}\n");
+  for (const char* shard : {"1", "2"}) {
+    const auto r = run_furrow("run " + suite + " --shard " + shard + "/2 --out " + dir.file(std::string("s") + shard));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  // the copy is the file, and the results' suite.yaml names it
+  EXPECT_EQ(read_file(dir.file("s1/tasks/sowing/sowing.yaml")), task);
+  EXPECT_NE(read_file(dir.file("s1/suite.yaml")).find("tasks: [tasks/sowing/sowing.yaml, digging]"), std::string::npos);
+  std::filesystem::rename(dir.file("lab"), dir.file("gone"));
+  const auto resumed = run_furrow("run " + dir.file("s2/suite.yaml") + " --shard 2/2 --resume --out " + dir.file("s2"));
+  ASSERT_EQ(resumed.exit_code, 0) << "the copy is the run's task: " << resumed.output;
+  const auto merged = run_furrow("merge " + dir.file("s1") + " " + dir.file("s2") + " --out " + dir.file("all"));
+  ASSERT_EQ(merged.exit_code, 0) << merged.output;
+  EXPECT_EQ(read_file(dir.file("all/tasks/sowing/sowing.yaml")), task);
+  const std::string csv = read_file(dir.file("all/episodes.csv"));
+  EXPECT_NE(csv.find("\n2,sowing,replay,0,0,1,12,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n2,digging,proposed-2,0,0,1,12,"), std::string::npos) << csv;
+  std::filesystem::remove(dir.file("all/episodes.csv"));
+  const auto report = run_furrow("report " + dir.file("all"));
+  ASSERT_EQ(report.exit_code, 0) << report.output;
+  EXPECT_EQ(read_file(dir.file("all/episodes.csv")), csv);
+  std::filesystem::rename(dir.file("gone"), dir.file("lab"));
+  int compared = 0;
+  for (const std::string& line : io::split(csv, '\n')) {
+    if (line.rfind("2,sowing,", 0) != 0) continue;
+    const episode::EpisodeRow row = episode::parse_row(line, "episodes.csv");
+    const auto one = run_furrow("episode --json --target-id 12 --method " + row.method + " --task " + task_file);
+    ASSERT_EQ(one.exit_code, 0) << one.output;
+    const nlohmann::json e = nlohmann::json::parse(one.output);
+    EXPECT_EQ(e.at("task"), "sowing");
+    EXPECT_EQ(row.success, e.at("success").get<bool>()) << row.method;
+    EXPECT_EQ(row.reason, e.at("reason").get<std::string>()) << row.method;
+    EXPECT_EQ(row.detail, episode::csv_text(e.at("detail").get<std::string>())) << row.method;
+    EXPECT_EQ(row.npe, e.at("npe").get<double>()) << row.method;
+    EXPECT_EQ(row.exec_key_position_error, e.at("exec_key_position_error").get<double>()) << row.method;
+    ++compared;
+  }
+  EXPECT_EQ(compared, 2) << "replay and proposed-2 at target 12: " << csv;
+}
+
+// A suite's own task file: inside the suite's folder, a plain file, named otherwise than
+// models/tasks' own, and a valid task (its errors name the task file).
+TEST(Suite, ATaskFileOfOnesOwnStaysInTheSuitesFolderAndKeepsANameOfItsOwn) {
+  const ScratchDir dir;
+  std::filesystem::create_directories(dir.file("lab"));
+  const std::string seeding = read_file(std::string(FURROW_MODEL_DIR) + "/tasks/seeding.yaml");
+  dir.write("lab/seeding.yaml", seeding);
+  dir.write("outside.yaml", seeding);
+  dir.write("lab/broken.yaml", "task: broken\nscene: [\n");
+  std::filesystem::create_symlink(dir.file("outside.yaml"), dir.file("lab/link.yaml"));
+  ASSERT_EQ(::mkfifo(dir.file("lab/fifo.yaml").c_str(), 0600), 0);
+  const std::string head = "suite: own\nsessions: [2]\ntargets: [12]\ndemo_seeds: [1]\nworkspace_guard: [false]\n"
+                           "methods:\n  - {method: replay}\ntasks: [";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"seeding.yaml", "key 'tasks': the task file 'seeding.yaml' is named 'seeding', a task of models/tasks/"},
+      {"none/sowing.yaml", "key 'tasks': no such task file '" + dir.file("lab/none/sowing.yaml") + "'"},
+      {"../outside.yaml", "key 'tasks': '../outside.yaml' leaves the suite file's folder"},
+      {dir.file("outside.yaml"), "key 'tasks': '" + dir.file("outside.yaml") + "' leaves the suite file's folder"},
+      {"link.yaml", "key 'tasks': 'link.yaml' leaves the suite file's folder"},
+      {"fifo.yaml", "key 'tasks': 'fifo.yaml' is not a plain file"},
+      {"broken.yaml", "lab/broken.yaml:3: malformed YAML"},
+      {"sowing", "key 'tasks': unknown task 'sowing' (a task of models/tasks/, or a task file's path ending in .yaml)"}};
+  for (const auto& [entry, fragment] : cases) {
+    const std::string suite = dir.write("lab/own.yaml", head + entry + "]\n");
+    const auto r = run_furrow("run " + suite + " --out " + dir.file("out"));
+    EXPECT_EQ(r.exit_code, 2) << entry << ": " << r.output;
+    EXPECT_NE(r.output.find(fragment), std::string::npos) << fragment << " in " << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("out"))) << entry;
+  }
 }
 
 void expect_bad_suite(const std::string& yaml, const std::string& fragment) {

@@ -33,9 +33,19 @@ Fingerprint fingerprint(const SuiteSpec& suite) {
     for (const std::string& file : io::model_files(t.scene)) files.push_back(file);
   };
   for (const std::string& name : suite.tasks) {
-    const sim::TaskSpec task = io::load_task_by_name(name);
-    files.push_back(task.source);
-    add_scene(task);
+    const sim::TaskSpec task = io::load_task(task_file(suite, name));
+    if (!suite.task_files.count(name)) {
+      files.push_back(task.source);
+      add_scene(task);
+      continue;
+    }
+    // one's own task, by where the results' copy has it: a resumed or merged run reads the copy
+    for (const auto& [relative, file] : own_task_files(suite, name)) {
+      f.parts["file tasks/" + name + "/" + relative] = io::sha256_hex(io::read_text(file));
+    }
+    for (const std::string& file : io::model_files(task.scene)) {
+      if (io::resolves_inside(file, FURROW_MODEL_DIR)) files.push_back(file);  // furrow's scene
+    }
   }
   if (std::find(suite.sessions.begin(), suite.sessions.end(), 3) != suite.sessions.end()) {
     const sim::TaskSpec harvesting = io::load_task_by_name("harvesting");

@@ -49,6 +49,7 @@
 namespace furrow::suite {
 namespace {
 
+namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 /// The episode's line of episodes.csv.
@@ -158,7 +159,7 @@ std::vector<int> shard_of(const std::vector<long>& order, int shards) {
 /// files furrow writes there, plots/ and its PNGs.
 void refuse_linked_outputs(const std::string& out) {
   for (const char* f : {"journal.csv", "timings.csv", "manifest.json", "suite.yaml", "episodes.csv", "summary.json",
-                        "report.md", "index.html", "plots", "renders", ".lock"}) {
+                        "report.md", "index.html", "plots", "renders", "tasks", ".lock"}) {
     io::refuse_symlink(out + "/" + f);
   }
   std::error_code ec;
@@ -193,6 +194,25 @@ void check_identity(const journal::Header& h, const Fingerprint& fp, const std::
     throw Error(path + ": the journal is shard " + h.shard + "'s, this run is shard " + shard +
                 "'s; use that shard's --shard, or another --out");
   }
+}
+
+bool ends_with(const std::string& s, const std::string& end) {
+  return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
+}
+
+/// A suite's task file `n`: relative to the suite file's folder, and resolving (symbolic links
+/// followed) to a plain file inside it, as a task's scene stays beside the task.
+std::string suite_task_file(const io::YamlReader& r, const YAML::Node& n, const std::string& suite_path) {
+  const std::string t = r.string(n, "tasks");
+  const fs::path folder = fs::path(suite_path).parent_path().empty() ? "." : fs::path(suite_path).parent_path();
+  const std::string file = (folder / t).string();
+  std::error_code ec;
+  if (!io::path_exists(file)) r.fail(n, "tasks", "no such task file '" + io::printable(file) + "'");
+  if (fs::path(t).is_absolute() || !io::resolves_inside(file, folder.string())) {
+    r.fail(n, "tasks", "'" + io::printable(t) + "' leaves the suite file's folder");
+  }
+  if (!fs::is_regular_file(file, ec)) r.fail(n, "tasks", "'" + io::printable(t) + "' is not a plain file");
+  return fs::canonical(file).string();
 }
 
 }  // namespace
@@ -266,11 +286,28 @@ SuiteSpec load_suite(const std::string& name_or_path) {
   }
   const std::vector<std::string> known = io::task_names();
   for (const YAML::Node& n : list("tasks")) {
-    const std::string t = r.name(n, "tasks");
-    if (std::find(known.begin(), known.end(), t) == known.end()) r.fail(n, "tasks", "unknown task '" + t + "'");
-    s.tasks.push_back(t);
+    const std::string t = r.string(n, "tasks");
+    if (t.find('/') == std::string::npos && !ends_with(t, ".yaml")) {
+      const std::string name = r.name(n, "tasks");
+      if (std::find(known.begin(), known.end(), name) == known.end()) {
+        r.fail(n, "tasks", "unknown task '" + name + "' (a task of models/tasks/, or a task file's path ending in .yaml)");
+      }
+      s.tasks.push_back(name);
+    } else {
+      const std::string file = suite_task_file(r, n, path);
+      const std::string name = io::load_task(file).name;
+      if (std::find(known.begin(), known.end(), name) != known.end()) {
+        r.fail(n, "tasks", "the task file '" + io::printable(t) + "' is named '" + name +
+                               "', a task of models/tasks/: give it a name of its own");
+      }
+      s.task_files[name] = file;
+      s.tasks.push_back(name);
+    }
     unique(s.tasks, n, "tasks");
   }
+  // the names, not where the files are: their bytes are in the fingerprint, and the results'
+  // copy of the suite names its copies of them
+  if (!s.task_files.empty()) s.document["tasks"] = s.tasks;
   if (root["targets"]) {
     for (const YAML::Node& n : list("targets")) {
       const int v = r.integer(n, "targets");
@@ -393,8 +430,28 @@ sim::TaskSpec on_grid(sim::TaskSpec task, const SuiteSpec& suite) {
   return task;
 }
 
+std::vector<std::pair<std::string, std::string>> own_task_files(const SuiteSpec& suite, const std::string& name) {
+  const std::string& file = suite.task_files.at(name);
+  const fs::path folder = fs::path(file).parent_path();
+  std::vector<std::pair<std::string, std::string>> out = {{fs::path(file).filename().string(), file}};
+  for (const std::string& f : io::model_files(io::load_task(file).scene)) {
+    if (io::resolves_inside(f, FURROW_MODEL_DIR)) continue;  // furrow's own scene
+    const std::string relative = fs::absolute(f).lexically_normal().lexically_relative(folder).string();
+    if (relative.empty() || relative.rfind("..", 0) == 0) {
+      throw Error(f + ": read by task " + name + "'s scene, outside the task file's folder " + folder.string());
+    }
+    out.emplace_back(relative, f);
+  }
+  return out;
+}
+
+std::string task_file(const SuiteSpec& suite, const std::string& name) {
+  const auto file = suite.task_files.find(name);
+  return file != suite.task_files.end() ? file->second : std::string(FURROW_MODEL_DIR) + "/tasks/" + name + ".yaml";
+}
+
 sim::TaskSpec suite_task(const std::string& name, const SuiteSpec& suite) {
-  sim::TaskSpec task = on_grid(io::load_task_by_name(name), suite);
+  sim::TaskSpec task = on_grid(io::load_task(task_file(suite, name)), suite);
   if (suite.fit) task.fit = *suite.fit;
   return task;
 }
@@ -566,16 +623,46 @@ detail::Results write_results(const SuiteSpec& suite, const std::map<long, std::
 }
 
 /// The suite as it runs, kept beside its results as suite.yaml (merge and report read it back):
-/// the file's text, or, when --seed replaced its demo_seeds, the file with those seeds.
+/// the file's text, or, when --seed replaced its demo_seeds or it names task files of its own,
+/// the file with those seeds and with its copies of the task files (write_suite_copy).
 std::string suite_text(const SuiteSpec& suite) {
   const std::string text = io::read_text(suite.source);
-  if (load_suite(suite.source).demo_seeds == suite.demo_seeds) return text;
+  const bool seeds = load_suite(suite.source).demo_seeds != suite.demo_seeds;
+  if (!seeds && suite.task_files.empty()) return text;
   YAML::Node root = YAML::Load(text);
-  root["demo_seeds"] = suite.demo_seeds;
-  root["demo_seeds"].SetStyle(YAML::EmitterStyle::Flow);
+  std::string changes;
+  if (seeds) {
+    root["demo_seeds"] = suite.demo_seeds;
+    root["demo_seeds"].SetStyle(YAML::EmitterStyle::Flow);
+    changes = "demo_seeds from --seed";
+  }
+  if (!suite.task_files.empty()) {
+    std::vector<std::string> tasks;
+    for (const std::string& name : suite.tasks) {
+      const auto file = suite.task_files.find(name);
+      tasks.push_back(file == suite.task_files.end() ? name : "tasks/" + name + "/" + fs::path(file->second).filename().string());
+    }
+    root["tasks"] = tasks;
+    root["tasks"].SetStyle(YAML::EmitterStyle::Flow);
+    changes += std::string(seeds ? " and " : "") + "its task files copied into tasks/";
+  }
   YAML::Emitter out;
   out << root;
-  return "# " + suite.source + " with demo_seeds from --seed\n" + std::string(out.c_str()) + "\n";
+  return "# " + suite.source + " with " + changes + "\n" + std::string(out.c_str()) + "\n";
+}
+
+/// suite.yaml (suite_text) into `out`, after the copies of the suite's own task files it names.
+void write_suite_copy(const SuiteSpec& suite, const std::string& out) {
+  for (const auto& [name, file] : suite.task_files) {
+    for (const auto& [relative, source] : own_task_files(suite, name)) {
+      const std::string copy = io::path_under(out, "tasks/" + name + "/" + relative);
+      std::error_code ec;
+      fs::create_directories(fs::path(copy).parent_path(), ec);
+      if (ec) throw Error(copy + ": cannot create its folder (" + ec.message() + ")");
+      io::write_file_atomically(copy, io::read_text(source));
+    }
+  }
+  io::write_file_atomically(io::path_under(out, "suite.yaml"), suite_text(suite));
 }
 
 /// Runs item(j, worker) for j in 0..n-1 on up to `jobs` threads (worker: the thread's index).
@@ -937,7 +1024,7 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
   write_manifest(suite, fp, o, RunStats{}, "none: running");  // first: the folder is furrow's from now on
   // the suite as it ran stays as it was written first: a resume never rewrites it
   if (!journal || !io::path_exists(o.out + "/suite.yaml")) {
-    io::write_file_atomically(io::path_under(o.out, "suite.yaml"), suite_text(suite));
+    write_suite_copy(suite, o.out);
   }
   std::optional<journal::Writer> writer;
   if (journal) writer.emplace(journal_path, *journal);
@@ -1124,7 +1211,7 @@ void merge(const SuiteSpec& suite, const std::vector<std::string>& dirs, const s
   std::filesystem::create_directories(out, ec);
   if (ec) throw Error(out + ": cannot create the output folder (" + ec.message() + ")");
   const OutputLock output_lock(out);
-  io::write_file_atomically(io::path_under(out, "suite.yaml"), io::read_text(dirs.front() + "/suite.yaml"));
+  write_suite_copy(load_suite(dirs.front() + "/suite.yaml"), out);  // the first shard's, with its copies
   std::string text = journal::header_line({headers.front().fingerprint, headers.front().parts, "1/1"});
   for (const auto& [i, r] : all) text += journal::episode_line(i, r);
   io::write_file_atomically(io::path_under(out, "journal.csv"), text);

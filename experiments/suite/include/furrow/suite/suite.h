@@ -22,6 +22,7 @@
 ///   journal.csv    the run's fingerprint, then one line per finished episode (journal.h),
 ///                  appended and synced; --resume skips the indices it holds (a cut last line
 ///                  is dropped, any other damage refused) and refuses another run's journal
+///   suite.yaml     the suite as it ran (suite_text); tasks/NAME/ the copies of its own task files
 ///   episodes.csv   every row, in the suite's order: byte-identical whatever --jobs or --shard
 ///                  and after an interrupted-then-resumed run. It holds no timings, which vary
 ///                  from run to run: those are in timings.csv.
@@ -42,9 +43,11 @@
 /// episode (a whole run, `furrow merge` of all shards, or `furrow report`).
 
 #include <cstdint>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "furrow/episode/episode_runner.h"
@@ -65,7 +68,8 @@ struct SuiteSpec {
   std::string name;
   std::string source;                    ///< the YAML file
   std::vector<int> sessions;             ///< of 1, 2
-  std::vector<std::string> tasks;
+  std::vector<std::string> tasks;        ///< names: of models/tasks/, or given by task_files
+  std::map<std::string, std::string> task_files;  ///< the tasks the suite names by file: name -> path
   std::vector<int> targets;              ///< grid target ids; empty: all of them
   std::vector<std::uint64_t> demo_seeds; ///< one demonstration set per seed
   std::vector<bool> guards;              ///< workspace_guard settings to run
@@ -82,12 +86,22 @@ struct SuiteSpec {
 /// target falls outside the task's workspace box.
 sim::TaskSpec on_grid(sim::TaskSpec task, const SuiteSpec& suite);
 
+/// The YAML file of the suite's task `name`: the file the suite names, else models/tasks/<name>.yaml.
+std::string task_file(const SuiteSpec& suite, const std::string& name);
+
+/// The files of the suite's own task `name` (a key of task_files) that are not furrow's: the task
+/// file, then what its scene reads beside it, each as (its path from the task file's folder, its
+/// path). A run copies them into tasks/<name>/ beside its results, and its suite.yaml names the copy.
+std::vector<std::pair<std::string, std::string>> own_task_files(const SuiteSpec& suite, const std::string& name);
+
 /// The task `name` as the suite runs it: its YAML on the suite's grid, with the suite's fit.
 sim::TaskSpec suite_task(const std::string& name, const SuiteSpec& suite);
 
-/// A suite by name (models/suites/<name>.yaml) or path. Unknown keys, a missing task, an empty
-/// target list, a session other than 1-3 or a database size past the grid are errors naming the
-/// file, line and key.
+/// A suite by name (models/suites/<name>.yaml) or path. A task is a name of models/tasks/ or the
+/// path of a task file of one's own (one with a '/' or ending in .yaml), relative to the suite
+/// file and inside its folder, named otherwise than models/tasks/' own. Unknown keys, a missing
+/// task, an empty target list, a session other than 1-3 or a database size past the grid are
+/// errors naming the file, line and key.
 SuiteSpec load_suite(const std::string& name_or_path);
 
 /// A run's identity: the suite file's keys normalised (comments, layout and key order aside; the
@@ -96,7 +110,8 @@ SuiteSpec load_suite(const std::string& name_or_path);
 /// version; `hash` is the SHA-256 of them all. The journal's header and manifest.json carry it.
 struct Fingerprint {
   std::string hash;
-  nlohmann::json parts;  ///< {"suite.<key>": value, "file <path>": sha256, "furrow": version}
+  nlohmann::json parts;  ///< {"suite.<key>": value, "file <path>": sha256, "furrow": version}; the
+                         ///< path of a suite's own task file is its copy's, "tasks/NAME/..."
 };
 Fingerprint fingerprint(const SuiteSpec& suite);
 
