@@ -38,12 +38,15 @@ class Rng : public SplitMix64 {
   double uniform() { return uniform_open(); }
 };
 
-/// Seed of one demonstration: the demonstrator seed, the task and the target, mixed.
-std::uint64_t demo_seed(std::uint64_t seed, const std::string& task, int target_id) {
+/// Seed of one demonstration: the demonstrator seed, the task and the target, mixed; a take
+/// after the first draws the mix's next number.
+std::uint64_t demo_seed(std::uint64_t seed, const std::string& task, int target_id, int take) {
   std::uint64_t h = 1469598103934665603ULL;  // FNV-1a of the task name
   for (const char c : task) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
   Rng mix(seed ^ (h * 0x9e3779b97f4a7c15ULL) ^ (static_cast<std::uint64_t>(target_id) << 32));
-  return mix.next();
+  std::uint64_t out = mix.next();
+  for (int k = 0; k < take; ++k) out = mix.next();
+  return out;
 }
 
 double min_jerk(double tau) { return tau * tau * tau * (10.0 - 15.0 * tau + 6.0 * tau * tau); }
@@ -247,9 +250,9 @@ struct Demonstrator::Impl {
   }
 
   Demonstration record(const Eigen::Vector3d& target, int target_id, const Eigen::VectorXd& posture,
-                       std::uint64_t seed) {
+                       std::uint64_t seed, int take) {
     const DemonstratorParams& dp = task.demonstrator;
-    Rng rng(demo_seed(seed, task.name, target_id));
+    Rng rng(demo_seed(seed, task.name, target_id, take));
     const auto jitter = [&](Knot k) {
       for (int a = 0; a < 3; ++a) k.p(a) += rng.clipped_normal(dp.via_jitter);
       return k;
@@ -258,6 +261,7 @@ struct Demonstrator::Impl {
     Demonstration d;
     d.task = task.name;
     d.target_id = target_id;
+    d.take = take;
     d.target = target;
     poses.assign(1, home_pose);
     qs.assign(1, chain_home());
@@ -507,13 +511,19 @@ struct Demonstrator::Impl {
     return names.empty() ? "" : "; at their limits: " + names;
   }
 
-  /// `d`, once its replay in the scene is clean (without a scene: as it is).
-  Demonstration checked(Demonstration d, std::uint64_t seed) {
-    if (!checker) return d;
-    const ExecutionResult e = checker->run(plan_from_demonstration(d), d.target);
-    const Verdict v = judge(e);
-    if (!v.success()) throw Error(not_clean(task, d, seed, v, e));
-    return d;
+  /// The first take at `target` whose replay in the scene is clean (without a scene: the first).
+  Demonstration clean_take(const Eigen::Vector3d& target, int target_id, const Eigen::VectorXd& posture,
+                           std::uint64_t seed) {
+    std::string first_failure;
+    for (int take = 0; take < kMaxTakes; ++take) {
+      Demonstration d = record(target, target_id, posture, seed, take);
+      if (!checker) return d;
+      const ExecutionResult e = checker->run(plan_from_demonstration(d), d.target);
+      const Verdict v = judge(e);
+      if (v.success()) return d;
+      if (first_failure.empty()) first_failure = not_clean(task, d, seed, v, e);
+    }
+    throw Error(first_failure + "; and so were its " + std::to_string(kMaxTakes - 1) + " retakes");
   }
 
   static std::string segment_of(const Demonstration& d, int sample) {
@@ -556,13 +566,13 @@ Demonstration Demonstrator::record(int target_id, std::uint64_t seed) {
                 std::to_string(task.n_targets() - 1));
   }
   if (!impl_->postures.error().empty()) throw Error(impl_->postures.error());
-  return impl_->checked(impl_->record(task.target(target_id), target_id, impl_->postures.at(target_id), seed), seed);
+  return impl_->clean_take(task.target(target_id), target_id, impl_->postures.at(target_id), seed);
 }
 
 Demonstration Demonstrator::record_at(const Eigen::Vector3d& target, int target_id, std::uint64_t seed) {
   if (!target.allFinite()) throw Error(impl_->task.source + ": target is not finite");
   if (!impl_->postures.error().empty()) throw Error(impl_->postures.error());
-  return impl_->checked(impl_->record(target, target_id, impl_->postures.at(target), seed), seed);
+  return impl_->clean_take(target, target_id, impl_->postures.at(target), seed);
 }
 
 Eigen::Isometry3d nominal_pose(const TaskSpec& task, const PoseSpec& p, const Eigen::Vector3d& target,

@@ -13,6 +13,9 @@
 
 #include "furrow/io/csv.h"
 #include "furrow/io/task_yaml.h"
+#include "furrow/io/demos.h"
+#include "furrow/sim/model.h"
+#include "furrow/sim/demonstrator.h"
 #include "furrow/suite/suite.h"
 #include "suite_results.h"  // report_markdown
 
@@ -101,10 +104,11 @@ TEST(Suite, ShardOrderKeepsATasksDemonstratorAndATargetTogetherAndGuardPairsNext
   }
 }
 
-// A recording with a replay episode is checked (replayed) once over the shards: by the shard
-// that runs the replay. Here the 6 episodes are replay then proposed-2 at targets 0, 12, 24
-// (proposed-2 plans from 0 and 24): unshared, the shards would replay 2 + 2 + 3 recordings.
-TEST(Suite, ShardsReplayEachRecordingOnceAsOneRunDoes) {
+// Each shard checks (replays) every recording it uses, also those whose replay episode another
+// shard runs: one that is not clean is taken again, and every shard must plan from the same take.
+// Here the 6 episodes are replay then proposed-2 at targets 0, 12, 24 (proposed-2 plans from 0
+// and 24), one target per shard: the shards replay 2 + 3 + 2 recordings, the whole run 3.
+TEST(Suite, ShardsCheckEveryRecordingTheyUseAndMergeToTheWholeRun) {
   const ScratchDir dir;
   std::string text = kTinySuite;
   text.replace(text.find("  - {method: conventional-1}"), 28, "  - {method: replay}");
@@ -122,9 +126,62 @@ TEST(Suite, ShardsReplayEachRecordingOnceAsOneRunDoes) {
     over_shards += checked(out);
     shards += " " + out;
   }
-  EXPECT_EQ(over_shards, 3);
+  EXPECT_EQ(over_shards, 2 + 3 + 2);
   ASSERT_EQ(run_furrow("merge" + shards + " --out " + dir.file("merged")).exit_code, 0);
   EXPECT_EQ(read_file(dir.file("merged/episodes.csv")), read_file(dir.file("whole/episodes.csv")));
+}
+
+// A recording that is not clean is demonstrated again: irrigation's at target 72 of a 9 x 9 grid
+// (a corner) for demonstrator 5 pours 2 mm off the soil at the bed's edge (sim::Demonstrator's
+// first take), and its second take is clean. The suite takes it again (a notice, the manifest), its replay
+// succeeds, and a shard that plans from it without running its replay (ProMP over the whole
+// grid, at target 0) plans from the same take: the merged shards equal the whole run.
+TEST(Suite, ARecordingThatIsNotCleanIsTakenAgainAndEveryShardPlansFromTheRetake) {
+  const ScratchDir dir;
+  const std::string suite = dir.write("retake.yaml", "suite: retake\nsessions: [2]\ntasks: [irrigation]\n"
+                                                     "grid: {rows: 9, columns: 9}\ntargets: [0, 72]\ndemo_seeds: [5]\n"
+                                                     "workspace_guard: [false]\nmethods:\n  - {method: replay}\n"
+                                                     "  - {method: promp, db_size: 81}\n");
+  // the two takes, by the demonstrator alone: the first is not clean, the second is
+  const suite::SuiteSpec spec = suite::load_suite(suite);
+  const sim::TaskSpec task = suite::suite_task("irrigation", spec);
+  const kinematics::Chain chain = io::load_tiago_chain();
+  const sim::ModelPtr scene = sim::load_model(task.scene);
+  EXPECT_EQ(sim::Demonstrator(task, chain).record(72, 5).take, 0);
+  try {
+    sim::Demonstrator(task, chain, scene).record(72, 5);
+  } catch (const Error& e) {
+    FAIL() << e.what();
+  }
+  EXPECT_EQ(sim::Demonstrator(task, chain, scene).record(72, 5).take, 1);
+  EXPECT_EQ(sim::Demonstrator(task, chain, scene).record(0, 5).take, 0);
+
+  const auto whole = run_furrow("run " + suite + " --out " + dir.file("whole"));
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  EXPECT_NE(whole.output.find("the demonstration at target 72 (demonstrator seed 5) is not clean: its replay fails (goal)"),
+            std::string::npos) << whole.output;
+  EXPECT_NE(whole.output.find("off the soil"), std::string::npos) << whole.output;
+  EXPECT_NE(whole.output.find("; take 2 is clean\n"), std::string::npos) << whole.output;
+  const nlohmann::json manifest = nlohmann::json::parse(read_file(dir.file("whole/manifest.json")));
+  EXPECT_EQ(manifest.at("recordings_retaken"), 1);
+  const std::string csv = read_file(dir.file("whole/episodes.csv"));
+  int replays = 0;
+  for (const std::string& line : io::split(csv, '\n')) {
+    if (line.find(",irrigation,replay,") == std::string::npos) continue;
+    EXPECT_TRUE(episode::parse_row(line, "episodes.csv").success) << "every recording's replay succeeds: " << line;
+    ++replays;
+  }
+  EXPECT_EQ(replays, 2);
+  std::string shards;
+  for (int i = 1; i <= 2; ++i) {
+    const std::string out = dir.file("s" + std::to_string(i));
+    const auto r = run_furrow("run " + suite + " --shard " + std::to_string(i) + "/2 --out " + out);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(nlohmann::json::parse(read_file(out + "/manifest.json")).at("recordings_retaken"), 1) << "shard " << i;
+    shards += " " + out;
+  }
+  ASSERT_EQ(run_furrow("merge" + shards + " --out " + dir.file("merged")).exit_code, 0);
+  EXPECT_EQ(read_file(dir.file("merged/episodes.csv")), csv);
 }
 
 // Only the first demonstrator's recordings stay in memory while the suite runs; a later one's

@@ -36,10 +36,14 @@ std::unique_ptr<episode::EpisodeRunner> make_runner(const EpisodeOptions& o, sim
   task = io::load_task_by_name(o.task);
   if (!o.fit.empty()) task.fit = fit_option(o.fit);
   if (plant && task.name != "harvesting") throw Error("--plant: the plant is harvesting's scene, not " + task.name + "'s");
-  if (plant) task = episode::plant_task(task);
   const kinematics::Chain chain = io::load_tiago_chain();
-  std::vector<sim::Demonstration> demos =
-      o.demos.empty() ? io::record_task_demos(task, chain, io::kDefaultDemoSeed) : io::read_demos(o.demos, task);
+  std::vector<sim::Demonstration> demos;
+  if (o.demos.empty()) {
+    const sim::ModelPtr lab = io::load_scene(task.scene);  // recorded, and retaken where not clean, in the lab
+    demos = io::record_task_demos(task, chain, io::kDefaultDemoSeed, nullptr, &lab);
+  }
+  if (plant) task = episode::plant_task(task);
+  if (!o.demos.empty()) demos = io::read_demos(o.demos, task);
   model = io::load_scene(task.scene);
   return std::make_unique<episode::EpisodeRunner>(task, chain, std::move(demos), model);
 }
@@ -125,14 +129,14 @@ void add_episode_commands(CLI::App& app) {
       auto runner = make_runner(*eo, task, model, true);
       const std::vector<Eigen::Vector3d> fruits = episode::plant_fruits(model, task.scene);
       r = runner->run_at(method_spec(*eo), fruits[size_t(eo->target_id)], eo->target_id,
-                         episode::plant_truth(task, io::load_tiago_chain(), fruits, io::kDefaultDemoSeed)
+                         episode::plant_truth(task, io::load_tiago_chain(), fruits, io::kDefaultDemoSeed, &model)
                              [size_t(eo->target_id)]);
     } else if (!eo->plan.empty()) {
       auto runner = make_runner(*eo, task, model);
       if (eo->target_id >= task.n_targets()) {
         throw Error("--target-id " + std::to_string(eo->target_id) + " outside 0.." + std::to_string(task.n_targets() - 1));
       }
-      const sim::Demonstration truth = sim::Demonstrator(task, io::load_tiago_chain()).record_at(task.target(eo->target_id), eo->target_id, io::kDefaultDemoSeed);
+      const sim::Demonstration truth = sim::Demonstrator(task, io::load_tiago_chain(), model).record_at(task.target(eo->target_id), eo->target_id, io::kDefaultDemoSeed);
       r = episode::run_plan_file(*runner, eo->plan, task.target(eo->target_id), eo->target_id, truth);
     } else {
       r = make_runner(*eo, task, model)->run(method_spec(*eo), eo->target_id);

@@ -956,8 +956,9 @@ std::vector<Eigen::Vector3d> plant_fruits(const sim::ModelPtr& model, const std:
 }
 
 std::vector<sim::Demonstration> plant_truth(const sim::TaskSpec& task, const kinematics::Chain& chain,
-                                            const std::vector<Eigen::Vector3d>& fruits, std::uint64_t seed) {
-  sim::Demonstrator person(task, chain);
+                                            const std::vector<Eigen::Vector3d>& fruits, std::uint64_t seed,
+                                            const sim::ModelPtr* check_in) {
+  sim::Demonstrator person = check_in ? sim::Demonstrator(task, chain, *check_in) : sim::Demonstrator(task, chain);
   std::vector<sim::Demonstration> truth;
   for (size_t f = 0; f < fruits.size(); ++f) truth.push_back(person.record_at(fruits[f], static_cast<int>(f), seed));
   return truth;

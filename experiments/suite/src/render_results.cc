@@ -47,8 +47,8 @@ render::RenderedEpisode render_results_row(const std::string& results_dir, long 
   const episode::MethodSpec spec = method_of(row, s);
   const sim::TaskSpec task = suite_task(row.task, s);  // on the suite's grid
   const kinematics::Chain chain = io::load_tiago_chain();
-  std::vector<sim::Demonstration> demos = io::record_task_demos(task, chain, row.demo_seed);
   const sim::ModelPtr model = io::load_scene(task.scene);
+  std::vector<sim::Demonstration> demos = io::record_task_demos(task, chain, row.demo_seed, nullptr, &model);
   if (row.target_id < 0 || row.target_id >= task.n_targets()) {
     throw Error(where + ": column 'target_id': " + std::to_string(row.target_id) + " is outside the grid");
   }

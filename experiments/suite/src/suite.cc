@@ -89,6 +89,7 @@ void write_manifest(const SuiteSpec& suite, const Fingerprint& fp, const RunOpti
   m["render_policy"] = o.render;
   m["episodes_run"] = stats.ran;
   m["recordings_checked"] = stats.checked;
+  m["recordings_retaken"] = stats.retaken;  // of those, the ones not clean at first (sim::kMaxTakes)
   m["wall_time_s"] = stats.wall_s;  // the episodes and the results, without rendering
   m["render_time_s"] = stats.render_s;
   m["episodes_per_second"] = stats.wall_s > 0.0 ? stats.ran / stats.wall_s : 0.0;
@@ -696,11 +697,6 @@ void in_parallel(int jobs, size_t n, const std::function<void(size_t, int)>& ite
   if (!failure.empty()) throw Error(failure);
 }
 
-/// One demonstrator's recording at one target: (task, on the plant, seed, target).
-using Recording = std::tuple<std::string, bool, std::uint64_t, int>;
-/// The recording at episode e's target (its NPE reference, its replay).
-Recording recording_of(const Episode& e) { return {e.task, e.session == 3, e.seed, e.target}; }
-
 /// What the episodes of a suite share across the workers: per task (and plant) the task, its
 /// scene, and per demonstrator seed the demonstrations and a cache of outcomes (the rollouts'
 /// cache is one for all). Session 3 runs harvesting's demonstrations (recorded in the lab) on
@@ -731,19 +727,18 @@ class Settings {
     }
   }
 
-  /// Leaves the check of a recording to the shard that runs its replay episode (see run()).
-  void check_elsewhere(const Recording& r) { elsewhere_.insert(r); }
-  /// The recordings replayed by record() so far.
+  /// The recordings replayed by record() so far, and those of them taken again.
   int checked() const { return checked_; }
+  int retakes() const { return retakes_; }
 
   /// Records the demonstrations of every setting and seed prepared, on `jobs` threads (showing
   /// progress when they are many; `tty`: stderr is a terminal), and checks that each the episodes
-  /// use (but those left to another shard, check_elsewhere()) is clean: its replay (the target's
-  /// own joints, executed as they are, judged as any episode) succeeds; one that does not is an
-  /// error naming the task, target, segment and contact. The replays' outcomes stay in the
-  /// setting's cache, so the suite's replay episodes cost nothing more. (Session 3 checks its
-  /// recordings at the fruits, on the plant; the lab's recordings it plans from are those
-  /// harvesting checks in the lab.)
+  /// use is clean: its replay (the target's own joints, executed as they are, judged as any
+  /// episode) succeeds. One that does not is demonstrated again (sim::Demonstrator, a notice says
+  /// so), and an error naming the task, target, segment and contact when no take is clean. The
+  /// replays' outcomes stay in the setting's cache, so the suite's replay episodes cost nothing
+  /// more. (Session 3 checks its recordings at the fruits, on the plant; the lab's recordings it
+  /// plans from are those harvesting checks in the lab.)
   ///
   /// Only the first seed's recordings stay in memory (the seeds are checked last to first);
   /// hold() records a later seed's again, the same bytes, when its episodes run.
@@ -794,6 +789,7 @@ class Settings {
       }
     }
     for (size_t k = 0; k < plants.size(); ++k) plants[k]->truth[seed] = std::move(truth[k]);
+    put_back_retakes(seed);
   }
 
   /// Forgets seed's demonstrations and outcomes, once its episodes are done.
@@ -856,10 +852,11 @@ class Settings {
     for (auto& [key, s] : settings_) {
       if (!s.caches.count(seed)) continue;
       for (int id : s.used.at(seed)) {
-        if (!elsewhere_.count({key.first, key.second, seed, id})) replays.emplace_back(&s, id);
+        replays.emplace_back(&s, id);
       }
     }
     checked_ += static_cast<int>(replays.size());
+    std::vector<std::string> failures(replays.size());
     // one runner (a MuJoCo state) per worker, for the setting it replays now
     std::vector<std::pair<Setting*, std::unique_ptr<episode::EpisodeRunner>>> runners(size_t(std::max(1, jobs)));
     in_parallel(jobs, replays.size(), [&](size_t j, int worker) {
@@ -870,11 +867,54 @@ class Settings {
         runner = std::make_unique<episode::EpisodeRunner>(s.task, chain_, s.demos.at(seed), s.model);
         runner->share_cache(s.caches.at(seed));
       }
-      const sim::Demonstration& d = (s.fruits.empty() ? *s.demos.at(seed) : s.truth.at(seed))[size_t(replays[j].second)];
-      const Eigen::Vector3d at = s.fruits.empty() ? s.task.target(d.target_id) : s.fruits[size_t(d.target_id)];
-      const episode::EpisodeResult r = runner->run_at(episode::MethodSpec(episode::kReplay), at, d.target_id, d);
-      if (!r.success) throw Error(sim::not_clean(s.task, d, seed, {r.reason, r.detail}, r.execution));
+      failures[j] = not_clean(s, seed, recording(s, seed, replays[j].second), *runner);
     });
+    // one that is not clean is demonstrated again, as a person would (sim::Demonstrator), and
+    // stays retaken: hold() puts the retake back whenever it records the seed again
+    for (size_t j = 0; j < replays.size(); ++j) {
+      if (failures[j].empty()) continue;
+      Setting& s = *replays[j].first;
+      const int id = replays[j].second;
+      sim::Demonstrator person(s.task, chain_, s.model);
+      sim::Demonstration d = s.fruits.empty() ? person.record(id, seed) : person.record_at(s.fruits[size_t(id)], id, seed);
+      if (d.take == 0) throw Error(failures[j]);  // clean to the demonstrator's replay, not to the episode's
+      if (s.fruits.empty()) d.hand = Trajectory{};  // as hold() keeps the lab's
+      retaken_[{s.task.name, !s.fruits.empty(), seed}].emplace(id, d);
+      put_back_retakes(seed);
+      episode::EpisodeRunner runner(s.task, chain_, s.demos.at(seed), s.model);
+      runner.share_cache(s.caches.at(seed));
+      const std::string still = not_clean(s, seed, recording(s, seed, id), runner);
+      if (!still.empty()) throw Error(still);
+      ++retakes_;
+      std::fprintf(stderr, "furrow: notice: %s; take %d is clean\n", failures[j].c_str(), d.take + 1);
+    }
+  }
+  /// The recording `id` of seed that setting s replays: a grid target's, or session 3's at a fruit.
+  static const sim::Demonstration& recording(const Setting& s, std::uint64_t seed, int id) {
+    return (s.fruits.empty() ? *s.demos.at(seed) : s.truth.at(seed))[size_t(id)];
+  }
+  /// Why the replay of `d` (the target's own joints, executed as they are, judged as any episode)
+  /// fails, or "" when it is clean.
+  static std::string not_clean(const Setting& s, std::uint64_t seed, const sim::Demonstration& d,
+                               episode::EpisodeRunner& runner) {
+    const Eigen::Vector3d at = s.fruits.empty() ? s.task.target(d.target_id) : s.fruits[size_t(d.target_id)];
+    const episode::EpisodeResult r = runner.run_at(episode::MethodSpec(episode::kReplay), at, d.target_id, d);
+    return r.success ? "" : sim::not_clean(s.task, d, seed, {r.reason, r.detail}, r.execution);
+  }
+  /// The retakes of seed in place of their first takes, in every setting that holds its recordings.
+  void put_back_retakes(std::uint64_t seed) {
+    for (auto& [key, s] : settings_) {
+      const auto retaken = retaken_.find({s.task.name, !s.fruits.empty(), seed});
+      if (retaken == retaken_.end()) continue;
+      if (s.fruits.empty() && s.demos.count(seed)) {
+        std::vector<sim::Demonstration> demos = *s.demos.at(seed);
+        for (const auto& [id, d] : retaken->second) demos[size_t(id)] = d;
+        s.demos[seed] = std::make_shared<const std::vector<sim::Demonstration>>(std::move(demos));
+      }
+      if (!s.fruits.empty() && s.truth.count(seed)) {
+        for (const auto& [id, d] : retaken->second) s.truth.at(seed)[size_t(id)] = d;
+      }
+    }
   }
   void release_recordings(std::uint64_t seed) {
     for (auto& [key, s] : settings_) {
@@ -887,8 +927,9 @@ class Settings {
   const kinematics::Chain& chain_;
   std::map<std::pair<std::string, bool>, Setting> settings_;  // (task, on the plant)
   std::shared_ptr<episode::EpisodeCache> first_cache_;        // whose rollouts every setting shares
-  std::set<Recording> elsewhere_;  // check_elsewhere()
-  int checked_ = 0;
+  int checked_ = 0, retakes_ = 0;
+  /// The recordings check() took again, by (task, on the plant, seed) and target.
+  std::map<std::tuple<std::string, bool, std::uint64_t>, std::map<int, sim::Demonstration>> retaken_;
 };
 
 /// Renders the episodes the policy selects from a whole suite's rows (in the suite's order),
@@ -961,7 +1002,6 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
   }
   check_size(suite, o.shards);
   const std::vector<Episode> episodes = enumerate(suite);
-  const long n = static_cast<long>(episodes.size());
   // the shard's episodes, run in shard_order(): those that share plans one after another
   const std::vector<long> order = shard_order(suite, episodes);
   const std::vector<int> shard_of_episode = shard_of(order, o.shards);
@@ -993,22 +1033,14 @@ RunStats run(const SuiteSpec& suite, const RunOptions& o) {
   const kinematics::Chain chain = io::load_tiago_chain();
   Settings settings(suite, chain);
   for (long i : todo) settings.prepare(episodes[static_cast<size_t>(i)]);
-  // Shards check each recording once where they can: one with a replay episode (the same
-  // replay as its check) is checked by the shard that runs its first replay episode, and not by
-  // the other shards that use it. A shard alone is no result: the merge needs every shard, so
-  // merged results stand on checked recordings only.
-  std::set<Recording> replayed;
-  for (long i = 0; i < n; ++i) {
-    const Episode& e = episodes[static_cast<size_t>(i)];
-    if (e.spec.method != episode::kReplay) continue;
-    const Recording r = recording_of(e);
-    if (replayed.insert(r).second && !held[size_t(i)]) settings.check_elsewhere(r);
-  }
+  // A shard checks every recording it uses, also one whose replay episode another shard runs:
+  // a recording that is not clean is taken again, and every shard must plan from the same take.
   const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   settings.record(jobs, o.progress_tty);
   ::malloc_trim(0);  // the recordings' scratch goes back to the system, not into the peak
   RunStats stats;
   stats.checked = settings.checked();
+  stats.retaken = settings.retakes();
 
   std::error_code ec;
   std::filesystem::create_directories(o.out, ec);

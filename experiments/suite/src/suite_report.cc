@@ -722,8 +722,8 @@ std::vector<std::string> write_plots(const SuiteSpec& suite, const Results& resu
     if (far < 0 || from_middle(id) > from_middle(far) + 1e-12) far = id;
   }
   const std::uint64_t seed = suite.demo_seeds.front();
-  const std::vector<sim::Demonstration> demos = io::record_task_demos(task, io::load_tiago_chain(), seed);
   const sim::ModelPtr model = sim::load_model(task.scene);
+  const std::vector<sim::Demonstration> demos = io::record_task_demos(task, io::load_tiago_chain(), seed, nullptr, &model);
   episode::EpisodeRunner runner(task, io::load_tiago_chain(), demos, model);
   std::vector<std::pair<std::string, Trajectory>> plans;
   std::set<std::string> seen;

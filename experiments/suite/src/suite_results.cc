@@ -12,6 +12,7 @@
 
 #include "furrow/io/csv.h"
 #include "furrow/io/files.h"
+#include "furrow/io/model_check.h"
 #include "furrow/planner/error.h"
 #include "furrow/planner/stats.h"
 
@@ -209,7 +210,8 @@ nlohmann::json amplification(const SuiteSpec& suite) {
   const kinematics::Chain chain = io::load_tiago_chain();
   for (const std::string& name : suite.tasks) {
     const sim::TaskSpec task = suite_task(name, suite);
-    const sim::Demonstration d = sim::Demonstrator(task, chain).record(task.middle_target, suite.demo_seeds.front());
+    const sim::ModelPtr scene = io::load_scene(task.scene);
+    const sim::Demonstration d = sim::Demonstrator(task, chain, scene).record(task.middle_target, suite.demo_seeds.front());
     int a = 0, index = 0;
     nlohmann::json moves = nlohmann::json::array();
     for (const sim::DemoMove& m : d.moves) {

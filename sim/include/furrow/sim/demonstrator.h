@@ -61,6 +61,11 @@ inline constexpr double kReconfigurationLength = 0.3;
 /// what the arm did [m]. Knots themselves are reached to 0.1 mm.
 inline constexpr double kDemoTransitTol = 0.02;
 
+/// Takes of one demonstration at most: a person repeats a demonstration that failed, and a
+/// target whose three takes all fail is a problem of the task, not bad luck (a take that is not
+/// clean is rare: a few in several thousand on fine grids, a pour at the bed's edge).
+inline constexpr int kMaxTakes = 3;
+
 /// Home posture of the recorded chain (torso, arm_1..7) [m, rad]: PAL's home.
 Eigen::VectorXd chain_home();
 
@@ -109,6 +114,9 @@ struct Demonstration {
   /// Plain transfers the arm could not follow by hand path within its joint limits, recorded as
   /// joint-space moves to their end instead (see Demonstrator).
   int joint_space_fallbacks = 0;
+  /// Which take this is: 0, the first, unless a replay in the scene found an earlier one not
+  /// clean and the person demonstrated again (Demonstrator::record).
+  int take = 0;
   /// Time a person needs to record it [s]: the motion itself (DBT uses its own parameter).
   double duration() const { return joints.duration(); }
 };
@@ -121,13 +129,16 @@ class Demonstrator {
   Demonstrator(const TaskSpec& task, const kinematics::Chain& chain);
   /// The same, replaying every recording in `scene` (the task's MJCF, kept by reference: it must
   /// outlive the demonstrator) under the execution's own rules (judge.h): a recording that is not
-  /// clean (a collision, a tracking failure, a missed goal) is an error, never a demonstration.
+  /// clean (a collision, a tracking failure, a missed goal) is never a demonstration. As a person
+  /// whose demonstration visibly failed does, the demonstrator then demonstrates again: a new
+  /// take, a fresh draw of its variation, up to kMaxTakes.
   Demonstrator(const TaskSpec& task, const kinematics::Chain& chain, const ModelPtr& scene);
   ~Demonstrator();
 
-  /// Records the demonstration at target `target_id` for demonstrator seed `seed`.
-  /// Throws furrow::Error if the target id is out of range, the path cannot be recorded, or (with
-  /// a scene) its replay is not clean: the message names the task, target, segment and contact.
+  /// Records the demonstration at target `target_id` for demonstrator seed `seed`: without a
+  /// scene the first take, with one the first clean take. Throws furrow::Error if the target id
+  /// is out of range, the path cannot be recorded, or (with a scene) no take is clean: the
+  /// message names the task, target, segment and contact of the first.
   Demonstration record(int target_id, std::uint64_t seed);
 
   /// Records at an arbitrary target position [m] (tests, session 3). `target_id` labels it.

@@ -234,9 +234,12 @@ inline constexpr int kPlantFruits = 5;
 sim::TaskSpec plant_task(const sim::TaskSpec& harvesting);
 /// The positions of the scene's free bodies fruit_0 .. fruit_4 [m]; furrow::Error if one is missing.
 std::vector<Eigen::Vector3d> plant_fruits(const sim::ModelPtr& model, const std::string& scene);
-/// The demonstrator at each fruit (NPE's reference there), labelled with the fruit's number.
+/// The demonstrator at each fruit (NPE's reference there), labelled with the fruit's number;
+/// with `check_in` (the plant scene) replayed there and taken again where not clean, as the
+/// suite's check does (sim::Demonstrator).
 std::vector<sim::Demonstration> plant_truth(const sim::TaskSpec& task, const kinematics::Chain& chain,
-                                            const std::vector<Eigen::Vector3d>& fruits, std::uint64_t seed);
+                                            const std::vector<Eigen::Vector3d>& fruits, std::uint64_t seed,
+                                            const sim::ModelPtr* check_in = nullptr);
 
 /// NPE (Eq. 9, mean over segments, each plan segment resampled onto the recording's), HLI
 /// (Eq. 10) and the key-pose errors of `plan` against the recording `demo`, into `r`.

@@ -169,6 +169,7 @@ struct RunStats {
   int ran = 0;               ///< episodes run now
   int failed = 0;            ///< of which failed
   int checked = 0;           ///< recordings replayed to check them (see run())
+  int retaken = 0;           ///< of which demonstrated again, not clean at first (sim::Demonstrator)
   bool interrupted = false;  ///< Ctrl-C or SIGTERM stopped it (what finished is in the journal)
   int signal = 0;            ///< which: SIGINT or SIGTERM
   bool complete = false;     ///< the journal holds every episode: the results were written
