@@ -37,14 +37,14 @@ std::unique_ptr<episode::EpisodeRunner> make_runner(const EpisodeOptions& o, sim
   if (!o.fit.empty()) task.fit = fit_option(o.fit);
   if (plant && task.name != "harvesting") throw Error("--plant: the plant is harvesting's scene, not " + task.name + "'s");
   const kinematics::Chain chain = io::load_tiago_chain();
-  std::vector<sim::Demonstration> demos;
-  if (o.demos.empty()) {
-    const sim::ModelPtr lab = io::load_scene(task.scene);  // recorded, and retaken where not clean, in the lab
-    demos = io::record_task_demos(task, chain, io::kDefaultDemoSeed, nullptr, &lab);
-  }
-  if (plant) task = episode::plant_task(task);
-  if (!o.demos.empty()) demos = io::read_demos(o.demos, task);
   model = io::load_scene(task.scene);
+  std::vector<sim::Demonstration> demos;  // recorded in the lab, each replayed there (and taken again where not clean)
+  if (o.demos.empty()) demos = io::record_task_demos(task, chain, io::kDefaultDemoSeed, nullptr, &model);
+  if (plant) {
+    task = episode::plant_task(task);
+    model = io::load_scene(task.scene);
+  }
+  if (!o.demos.empty()) demos = io::read_demos(o.demos, task);
   return std::make_unique<episode::EpisodeRunner>(task, chain, std::move(demos), model);
 }
 

@@ -901,18 +901,24 @@ class Settings {
     const episode::EpisodeResult r = runner.run_at(episode::MethodSpec(episode::kReplay), at, d.target_id, d);
     return r.success ? "" : sim::not_clean(s.task, d, seed, {r.reason, r.detail}, r.execution);
   }
-  /// The retakes of seed in place of their first takes, in every setting that holds its recordings.
+  /// The retakes of seed in place of their first takes, in every setting that holds the
+  /// recordings: the lab's of a task (session 3 plans from harvesting's), and those at the fruits.
   void put_back_retakes(std::uint64_t seed) {
+    std::map<std::string, episode::Demonstrations> lab;  // by task: its recordings, retakes in place
     for (auto& [key, s] : settings_) {
-      const auto retaken = retaken_.find({s.task.name, !s.fruits.empty(), seed});
-      if (retaken == retaken_.end()) continue;
-      if (s.fruits.empty() && s.demos.count(seed)) {
-        std::vector<sim::Demonstration> demos = *s.demos.at(seed);
-        for (const auto& [id, d] : retaken->second) demos[size_t(id)] = d;
-        s.demos[seed] = std::make_shared<const std::vector<sim::Demonstration>>(std::move(demos));
+      const auto in_lab = retaken_.find({s.task.name, false, seed});
+      if (in_lab != retaken_.end() && s.demos.count(seed)) {
+        episode::Demonstrations& demos = lab[s.task.name];
+        if (!demos) {
+          std::vector<sim::Demonstration> retaken = *s.demos.at(seed);
+          for (const auto& [id, d] : in_lab->second) retaken[size_t(id)] = d;
+          demos = std::make_shared<const std::vector<sim::Demonstration>>(std::move(retaken));
+        }
+        s.demos[seed] = demos;
       }
-      if (!s.fruits.empty() && s.truth.count(seed)) {
-        for (const auto& [id, d] : retaken->second) s.truth.at(seed)[size_t(id)] = d;
+      const auto at_fruits = retaken_.find({s.task.name, true, seed});
+      if (at_fruits != retaken_.end() && s.truth.count(seed)) {
+        for (const auto& [id, d] : at_fruits->second) s.truth.at(seed)[size_t(id)] = d;
       }
     }
   }

@@ -27,8 +27,9 @@ kinematics::Chain load_tiago_chain();
 
 /// Records every target of the task (ids 0 .. n_targets - 1) with the demonstrator seed;
 /// `recorded` (if given) is called after each demonstration (progress). With `check_in` (the
-/// task's scene), each recording is replayed there and one that is not clean is an error naming
-/// the task, target, segment and contact (sim::Demonstrator).
+/// task's scene), each recording is replayed there and one that is not clean is taken again; a
+/// target no take of which is clean is an error naming the task, target, segment and contact
+/// (sim::Demonstrator). Every path that runs episodes records so, as the suite's check does.
 std::vector<sim::Demonstration> record_task_demos(const sim::TaskSpec& task,
                                                   const kinematics::Chain& chain,
                                                   std::uint64_t seed,
