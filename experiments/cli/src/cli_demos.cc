@@ -53,13 +53,16 @@ void run_demos(const DemosOptions& o) {
   io::write_demos(o.out, task, demos);
   double total = 0.0;
   int fallbacks = 0;
+  std::string retaken;  // the targets demonstrated again, their replay not clean at first
   for (const sim::Demonstration& d : demos) {
     total += d.duration();
     fallbacks += d.joint_space_fallbacks;
+    if (d.take > 0) retaken += " " + std::to_string(d.target_id) + " (take " + std::to_string(d.take + 1) + ")";
   }
   std::printf("recorded %zu demonstrations of %s (seed %llu, %.1f s of motion on average); wrote %s/index.csv\n",
               demos.size(), task.name.c_str(), static_cast<unsigned long long>(o.seed),
               total / static_cast<double>(demos.size()), o.out.c_str());
+  if (!retaken.empty()) std::printf("demonstrated again, their first take not clean: target%s\n", retaken.c_str());
   if (fallbacks > 0) {
     std::printf("%d transfer(s) the arm could not follow by hand path were moved in joint space\n", fallbacks);
   }
