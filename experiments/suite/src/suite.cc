@@ -197,10 +197,6 @@ void check_identity(const journal::Header& h, const Fingerprint& fp, const std::
   }
 }
 
-bool ends_with(const std::string& s, const std::string& end) {
-  return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
-}
-
 /// A suite's task file `n`: relative to the suite file's folder, and resolving (symbolic links
 /// followed) to a plain file inside it, as a task's scene stays beside the task.
 std::string suite_task_file(const io::YamlReader& r, const YAML::Node& n, const std::string& suite_path) {
@@ -288,7 +284,7 @@ SuiteSpec load_suite(const std::string& name_or_path) {
   const std::vector<std::string> known = io::task_names();
   for (const YAML::Node& n : list("tasks")) {
     const std::string t = r.string(n, "tasks");
-    if (t.find('/') == std::string::npos && !ends_with(t, ".yaml")) {
+    if (t.find('/') == std::string::npos && fs::path(t).extension() != ".yaml") {
       const std::string name = r.name(n, "tasks");
       if (std::find(known.begin(), known.end(), name) == known.end()) {
         r.fail(n, "tasks", "unknown task '" + name + "' (a task of models/tasks/, or a task file's path ending in .yaml)");
