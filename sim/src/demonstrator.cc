@@ -513,11 +513,11 @@ struct Demonstrator::Impl {
 
   /// The first take at `target` whose replay in the scene is clean (without a scene: the first).
   Demonstration clean_take(const Eigen::Vector3d& target, int target_id, const Eigen::VectorXd& posture,
-                           std::uint64_t seed) {
+                           std::uint64_t seed, bool checked) {
     std::string first_failure;
     for (int take = 0; take < kMaxTakes; ++take) {
       Demonstration d = record(target, target_id, posture, seed, take);
-      if (!checker) return d;
+      if (!checker || !checked) return d;
       const ExecutionResult e = checker->run(plan_from_demonstration(d), d.target);
       const Verdict v = judge(e);
       if (v.success()) return d;
@@ -559,20 +559,21 @@ Demonstrator::Demonstrator(const TaskSpec& task, const kinematics::Chain& chain,
 
 Demonstrator::~Demonstrator() = default;
 
-Demonstration Demonstrator::record(int target_id, std::uint64_t seed) {
+Demonstration Demonstrator::record(int target_id, std::uint64_t seed, bool checked) {
   const TaskSpec& task = impl_->task;
   if (target_id < 0 || target_id >= task.n_targets()) {
     throw Error(task.source + ": target id " + std::to_string(target_id) + " outside 0.." +
                 std::to_string(task.n_targets() - 1));
   }
   if (!impl_->postures.error().empty()) throw Error(impl_->postures.error());
-  return impl_->clean_take(task.target(target_id), target_id, impl_->postures.at(target_id), seed);
+  return impl_->clean_take(task.target(target_id), target_id, impl_->postures.at(target_id), seed, checked);
 }
 
-Demonstration Demonstrator::record_at(const Eigen::Vector3d& target, int target_id, std::uint64_t seed) {
+Demonstration Demonstrator::record_at(const Eigen::Vector3d& target, int target_id, std::uint64_t seed,
+                                       bool checked) {
   if (!target.allFinite()) throw Error(impl_->task.source + ": target is not finite");
   if (!impl_->postures.error().empty()) throw Error(impl_->postures.error());
-  return impl_->clean_take(target, target_id, impl_->postures.at(target), seed);
+  return impl_->clean_take(target, target_id, impl_->postures.at(target), seed, checked);
 }
 
 Eigen::Isometry3d nominal_pose(const TaskSpec& task, const PoseSpec& p, const Eigen::Vector3d& target,

@@ -340,6 +340,24 @@ methods:
   const nlohmann::json& g = summary.at("sessions").at("3").at("harvesting").at("proposed-2");
   EXPECT_EQ(g.at("n"), 5);
   EXPECT_NE(read_file(dir.file("out/report.md")).find("## Session 3: harvesting on the plant"), std::string::npos);
+
+  // it checks the recordings it stands on: the demonstrator's at the five fruits, on the plant,
+  // and the two of the lab proposed-2 plans from (targets 0 and 24), in the lab, as the episode
+  // command does; each row is that command's episode (another code path)
+  const nlohmann::json manifest = nlohmann::json::parse(read_file(dir.file("out/manifest.json")));
+  EXPECT_EQ(manifest.at("recordings_checked"), 5 + 2);
+  for (int f = 0; f < 5; ++f) {
+    const episode::EpisodeRow row = episode::parse_row(lines[size_t(f) + 1], "episodes.csv");
+    const auto one = run_furrow("episode --json --plant --task harvesting --method proposed-2 --target-id " + std::to_string(f));
+    ASSERT_EQ(one.exit_code, 0) << one.output;
+    const nlohmann::json e = nlohmann::json::parse(one.output);
+    EXPECT_EQ(row.success, e.at("success").get<bool>()) << "fruit " << f;
+    EXPECT_EQ(row.reason, e.at("reason").get<std::string>()) << "fruit " << f;
+    for (const auto& [column, value] : {std::pair{"npe", row.npe}, {"exec_key_position_error", row.exec_key_position_error}}) {
+      const nlohmann::json& v = e.at(column);  // null: not measured (NaN in the row)
+      EXPECT_TRUE(v.is_null() ? std::isnan(value) : value == v.get<double>()) << column << " at fruit " << f << ": " << value << " in the row, " << v << " from the episode";
+    }
+  }
 }
 
 TEST(Suite, CtrlCKeepsWhatFinishedAndResumeCompletesTheSameResult) {

@@ -47,9 +47,11 @@ void run_demos(const DemosOptions& o) {
   const auto n = static_cast<size_t>(task.n_targets());
   ui::Progress progress("demos " + task.name, n, ::isatty(STDERR_FILENO) == 1, "demonstrations");
   const sim::ModelPtr scene = io::load_scene(task.scene);  // every recording is replayed there
+  std::set<int> every;
+  for (int id = 0; id < task.n_targets(); ++id) every.insert(id);
   const std::vector<sim::Demonstration> demos = io::record_task_demos(
-      task, chain, o.seed, n >= ui::kShowDemoProgress ? std::function<void()>([&] { progress.episode_done(); }) : nullptr,
-      &scene);
+      task, chain, o.seed, scene, every,
+      n >= ui::kShowDemoProgress ? std::function<void()>([&] { progress.episode_done(); }) : nullptr);
   io::write_demos(o.out, task, demos);
   double total = 0.0;
   int fallbacks = 0;

@@ -29,17 +29,28 @@ episode::MethodSpec method_spec(const EpisodeOptions& o) {
   return episode::MethodSpec(o.method, db, o.guard);
 }
 
-/// The task's runner: demonstrations from --demos, or recorded now with the default seed; on the
-/// plant scene (session 3) if `plant`.
+/// The task's runner: demonstrations from --demos, or recorded now with the default seed, each
+/// one the command uses checked in the lab (episode::recordings_used: the method's, none for a
+/// plan file, and the --target-id's own if `own_target`); on the plant scene (session 3) if
+/// `plant`. The method and --target-id are checked before anything is recorded.
 std::unique_ptr<episode::EpisodeRunner> make_runner(const EpisodeOptions& o, sim::TaskSpec& task,
-                                                    sim::ModelPtr& model, bool plant = false) {
+                                                    sim::ModelPtr& model, bool own_target, bool plant = false) {
   task = io::load_task_by_name(o.task);
   if (!o.fit.empty()) task.fit = fit_option(o.fit);
   if (plant && task.name != "harvesting") throw Error("--plant: the plant is harvesting's scene, not " + task.name + "'s");
+  if (!plant && o.target_id >= task.n_targets()) {
+    throw Error(task.source + ": target id " + std::to_string(o.target_id) + " outside 0.." + std::to_string(task.n_targets() - 1) + " (--target-id)");
+  }
+  const episode::MethodSpec spec = method_spec(o);
+  std::set<int> used;
+  if (o.plan.empty()) {
+    episode::validate(spec, task);
+    used = episode::recordings_used(task, spec, own_target ? o.target_id : -1);
+  }
   const kinematics::Chain chain = io::load_tiago_chain();
   model = io::load_scene(task.scene);
-  std::vector<sim::Demonstration> demos;  // recorded in the lab, each replayed there (and taken again where not clean)
-  if (o.demos.empty()) demos = io::record_task_demos(task, chain, io::kDefaultDemoSeed, nullptr, &model);
+  std::vector<sim::Demonstration> demos;
+  if (o.demos.empty()) demos = io::record_task_demos(task, chain, io::kDefaultDemoSeed, model, used);
   if (plant) {
     task = episode::plant_task(task);
     model = io::load_scene(task.scene);
@@ -72,13 +83,10 @@ void add_episode_commands(CLI::App& app) {
   plan->callback([po] {
     sim::TaskSpec task;
     sim::ModelPtr model;
-    auto runner = make_runner(*po, task, model);
     if ((po->target_id >= 0) == !po->target.empty()) throw Error("plan: give either --target-id or --target X Y Z");
+    auto runner = make_runner(*po, task, model, false);  // a plan reads the method's recordings only
     Eigen::Vector3d target;
     if (po->target_id >= 0) {
-      if (po->target_id >= task.n_targets()) {
-        throw Error("--target-id " + std::to_string(po->target_id) + " outside 0.." + std::to_string(task.n_targets() - 1));
-      }
       target = task.target(po->target_id);
     } else {
       target = Eigen::Vector3d(po->target[0], po->target[1], po->target[2]);
@@ -126,20 +134,17 @@ void add_episode_commands(CLI::App& app) {
         throw Error("--plant: expected a fruit number 0.." + std::to_string(episode::kPlantFruits - 1) +
                     " as --target-id, got " + std::to_string(eo->target_id));
       }
-      auto runner = make_runner(*eo, task, model, true);
-      const std::vector<Eigen::Vector3d> fruits = episode::plant_fruits(model, task.scene);
-      r = runner->run_at(method_spec(*eo), fruits[size_t(eo->target_id)], eo->target_id,
-                         episode::plant_truth(task, io::load_tiago_chain(), fruits, io::kDefaultDemoSeed, &model)
-                             [size_t(eo->target_id)]);
+      auto runner = make_runner(*eo, task, model, false, true);
+      const Eigen::Vector3d fruit = episode::plant_fruits(model, task.scene)[size_t(eo->target_id)];
+      // the demonstrator at the fruit (NPE's reference), checked on the plant as the suite does
+      const sim::Demonstration truth = sim::Demonstrator(task, io::load_tiago_chain(), model).record_at(fruit, eo->target_id, io::kDefaultDemoSeed);
+      r = runner->run_at(method_spec(*eo), fruit, eo->target_id, truth);
     } else if (!eo->plan.empty()) {
-      auto runner = make_runner(*eo, task, model);
-      if (eo->target_id >= task.n_targets()) {
-        throw Error("--target-id " + std::to_string(eo->target_id) + " outside 0.." + std::to_string(task.n_targets() - 1));
-      }
+      auto runner = make_runner(*eo, task, model, false);
       const sim::Demonstration truth = sim::Demonstrator(task, io::load_tiago_chain(), model).record_at(task.target(eo->target_id), eo->target_id, io::kDefaultDemoSeed);
       r = episode::run_plan_file(*runner, eo->plan, task.target(eo->target_id), eo->target_id, truth);
     } else {
-      r = make_runner(*eo, task, model)->run(method_spec(*eo), eo->target_id);
+      r = make_runner(*eo, task, model, true)->run(method_spec(*eo), eo->target_id);
     }
     std::printf("%s\n", (eo->json ? episode::format_result_json(r) : episode::format_result_table(r)).c_str());
   });

@@ -146,6 +146,13 @@ std::vector<int> database_targets(const sim::TaskSpec& task, const MethodSpec& s
   return generalize::method(spec.method).demos(grid_of(task), spec.db_size);
 }
 
+std::set<int> recordings_used(const sim::TaskSpec& task, const MethodSpec& spec, int target_id) {
+  const std::vector<int> demos = database_targets(task, spec);
+  std::set<int> used(demos.begin(), demos.end());
+  if (target_id >= 0) used.insert(target_id);
+  return used;
+}
+
 int demos_recorded(const sim::TaskSpec& task, const MethodSpec& spec) {
   if (spec.method == kReplay) return task.n_targets();
   if (spec.method == kExternal) return static_cast<int>(spec.demos.size());
@@ -956,9 +963,8 @@ std::vector<Eigen::Vector3d> plant_fruits(const sim::ModelPtr& model, const std:
 }
 
 std::vector<sim::Demonstration> plant_truth(const sim::TaskSpec& task, const kinematics::Chain& chain,
-                                            const std::vector<Eigen::Vector3d>& fruits, std::uint64_t seed,
-                                            const sim::ModelPtr* check_in) {
-  sim::Demonstrator person = check_in ? sim::Demonstrator(task, chain, *check_in) : sim::Demonstrator(task, chain);
+                                            const std::vector<Eigen::Vector3d>& fruits, std::uint64_t seed) {
+  sim::Demonstrator person(task, chain);
   std::vector<sim::Demonstration> truth;
   for (size_t f = 0; f < fruits.size(); ++f) truth.push_back(person.record_at(fruits[f], static_cast<int>(f), seed));
   return truth;

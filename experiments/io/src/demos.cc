@@ -4,7 +4,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <memory>
 #include <sstream>
 
 #include "furrow/io/csv.h"
@@ -19,6 +18,17 @@ std::string file_stem(const sim::TaskSpec& task, int id) {
   return task.name + "_" + std::to_string(id);
 }
 
+std::vector<sim::Demonstration> record_all(sim::Demonstrator& demonstrator, const sim::TaskSpec& task,
+                                           std::uint64_t seed, const std::set<int>& checked,
+                                           const std::function<void()>& recorded) {
+  std::vector<sim::Demonstration> demos;
+  for (int id = 0; id < task.n_targets(); ++id) {
+    demos.push_back(demonstrator.record(id, seed, checked.count(id) > 0));
+    if (recorded) recorded();
+  }
+  return demos;
+}
+
 }  // namespace
 
 kinematics::Chain load_tiago_chain() {
@@ -26,19 +36,18 @@ kinematics::Chain load_tiago_chain() {
                                            "base_footprint", "gripper_grasping_frame");
 }
 
-std::vector<sim::Demonstration> record_task_demos(const sim::TaskSpec& task,
-                                                  const kinematics::Chain& chain,
-                                                  std::uint64_t seed,
-                                                  const std::function<void()>& recorded,
-                                                  const sim::ModelPtr* check_in) {
-  const auto demonstrator = check_in ? std::make_unique<sim::Demonstrator>(task, chain, *check_in)
-                                     : std::make_unique<sim::Demonstrator>(task, chain);
-  std::vector<sim::Demonstration> demos;
-  for (int id = 0; id < task.n_targets(); ++id) {
-    demos.push_back(demonstrator->record(id, seed));
-    if (recorded) recorded();
-  }
-  return demos;
+std::vector<sim::Demonstration> record_task_demos(const sim::TaskSpec& task, const kinematics::Chain& chain,
+                                                  std::uint64_t seed, const std::function<void()>& recorded) {
+  sim::Demonstrator demonstrator(task, chain);
+  return record_all(demonstrator, task, seed, {}, recorded);
+}
+
+std::vector<sim::Demonstration> record_task_demos(const sim::TaskSpec& task, const kinematics::Chain& chain,
+                                                  std::uint64_t seed, const sim::ModelPtr& scene,
+                                                  const std::set<int>& checked,
+                                                  const std::function<void()>& recorded) {
+  sim::Demonstrator demonstrator(task, chain, scene);
+  return record_all(demonstrator, task, seed, checked, recorded);
 }
 
 void write_demos(const std::string& dir, const sim::TaskSpec& task,

@@ -464,7 +464,7 @@ RenderedEpisode render_plan_file(const std::string& plan_csv, const std::string&
   const sim::TaskSpec task = io::load_task_by_name(task_name);
   const kinematics::Chain chain = io::load_tiago_chain();
   const sim::ModelPtr model = io::load_scene(task.scene);
-  episode::EpisodeRunner runner(task, chain, io::record_task_demos(task, chain, io::kDefaultDemoSeed, nullptr, &model), model);
+  episode::EpisodeRunner runner(task, chain, io::record_task_demos(task, chain, io::kDefaultDemoSeed), model);  // a plan file uses none
   runner.record_frames(settings.fps > 0.0 ? settings.fps : 10.0);
   const sim::Demonstration truth = sim::Demonstrator(task, chain, model).record_at(target, target_id, io::kDefaultDemoSeed);
   const episode::EpisodeResult r = episode::run_plan_file(runner, plan_csv, target, target_id, truth);

@@ -47,11 +47,12 @@ render::RenderedEpisode render_results_row(const std::string& results_dir, long 
   const episode::MethodSpec spec = method_of(row, s);
   const sim::TaskSpec task = suite_task(row.task, s);  // on the suite's grid
   const kinematics::Chain chain = io::load_tiago_chain();
-  const sim::ModelPtr model = io::load_scene(task.scene);
-  std::vector<sim::Demonstration> demos = io::record_task_demos(task, chain, row.demo_seed, nullptr, &model);
   if (row.target_id < 0 || row.target_id >= task.n_targets()) {
     throw Error(where + ": column 'target_id': " + std::to_string(row.target_id) + " is outside the grid");
   }
+  const sim::ModelPtr model = io::load_scene(task.scene);
+  std::vector<sim::Demonstration> demos = io::record_task_demos(
+      task, chain, row.demo_seed, model, episode::recordings_used(task, spec, row.target_id));
   const sim::Demonstration truth = demos.at(static_cast<std::size_t>(row.target_id));
   episode::EpisodeRunner runner(task, chain, std::move(demos), model);
   const std::string root = renders_dir.empty() ? (fs::path(results_dir) / "renders").string() : renders_dir;

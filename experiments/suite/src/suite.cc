@@ -703,23 +703,17 @@ class Settings {
   Settings(const SuiteSpec& suite, const kinematics::Chain& chain) : suite_(suite), chain_(chain) {}
 
   void prepare(const Episode& e) {
-    Setting& s = settings_[{e.task, e.session == 3}];
-    if (!s.model) {
-      s.task = suite_task(e.task, suite_);
-      if (e.session == 3) s.task = episode::plant_task(s.task);
-      s.model = io::load_scene(s.task.scene);  // finite numbers, files inside their folders
-      if (e.session == 3) s.fruits = episode::plant_fruits(s.model, s.task.scene);
-    }
-    if (!s.caches.count(e.seed)) {
-      s.caches[e.seed] = episode::make_episode_cache(first_cache_);
-      if (!first_cache_) first_cache_ = s.caches[e.seed];
-    }
-    // the recordings this episode stands on: its target's (NPE's reference, the replay) and, in
-    // the lab, those its method plans from
-    std::set<int>& used = s.used[e.seed];
-    used.insert(e.target);
-    if (e.session != 3 && e.spec.method != episode::kReplay && !(e.spec.method == "conventional-db" && e.spec.db_size == 0)) {
-      for (int id : episode::database_targets(s.task, e.spec)) used.insert(id);
+    // the recordings this episode stands on (episode::recordings_used): in the lab, its target's
+    // (NPE's reference, the replay) and those its method plans from; session 3's at its fruit, on
+    // the plant, and the lab's of harvesting it plans from, in the lab
+    if (e.session == 3) {
+      setting(e.task, true, e.seed).used[e.seed].insert(e.target);
+      Setting& lab = setting(e.task, false, e.seed);
+      for (int id : episode::database_targets(lab.task, e.spec)) lab.used[e.seed].insert(id);
+    } else {
+      Setting& s = setting(e.task, false, e.seed);
+      const std::set<int> used = episode::recordings_used(s.task, e.spec, e.target);
+      s.used[e.seed].insert(used.begin(), used.end());
     }
   }
 
@@ -733,8 +727,8 @@ class Settings {
   /// episode) succeeds. One that does not is demonstrated again (sim::Demonstrator, a notice says
   /// so), and an error naming the task, target, segment and contact when no take is clean. The
   /// replays' outcomes stay in the setting's cache, so the suite's replay episodes cost nothing
-  /// more. (Session 3 checks its recordings at the fruits, on the plant; the lab's recordings it
-  /// plans from are those harvesting checks in the lab.)
+  /// more. (Session 3 checks its recordings at the fruits on the plant, and those of the lab it
+  /// plans from in the lab, as harvesting does.)
   ///
   /// Only the first seed's recordings stay in memory (the seeds are checked last to first);
   /// hold() records a later seed's again, the same bytes, when its episodes run.
@@ -824,6 +818,21 @@ class Settings {
     std::map<std::uint64_t, std::set<int>> used;  // by seed: the recordings the episodes use
   };
   const Setting& at(const Episode& e) const { return settings_.at({e.task, e.session == 3}); }
+  /// The setting of a task, in the lab or on the plant, its scene loaded and seed's cache made.
+  Setting& setting(const std::string& task, bool plant, std::uint64_t seed) {
+    Setting& s = settings_[{task, plant}];
+    if (!s.model) {
+      s.task = suite_task(task, suite_);
+      if (plant) s.task = episode::plant_task(s.task);
+      s.model = io::load_scene(s.task.scene);  // finite numbers, files inside their folders
+      if (plant) s.fruits = episode::plant_fruits(s.model, s.task.scene);
+    }
+    if (!s.caches.count(seed)) {
+      s.caches[seed] = episode::make_episode_cache(first_cache_);
+      if (!first_cache_) first_cache_ = s.caches[seed];
+    }
+    return s;
+  }
 
   /// The demonstrator seeds prepared, in the order their episodes run.
   std::vector<std::uint64_t> seeds() const {
@@ -847,7 +856,7 @@ class Settings {
     std::vector<std::pair<Setting*, int>> replays;
     for (auto& [key, s] : settings_) {
       if (!s.caches.count(seed)) continue;
-      for (int id : s.used.at(seed)) {
+      for (int id : s.used[seed]) {  // none in the lab for session 3 of replay alone
         replays.emplace_back(&s, id);
       }
     }

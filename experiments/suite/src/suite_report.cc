@@ -722,18 +722,25 @@ std::vector<std::string> write_plots(const SuiteSpec& suite, const Results& resu
     if (far < 0 || from_middle(id) > from_middle(far) + 1e-12) far = id;
   }
   const std::uint64_t seed = suite.demo_seeds.front();
-  const sim::ModelPtr model = sim::load_model(task.scene);
-  const std::vector<sim::Demonstration> demos = io::record_task_demos(task, io::load_tiago_chain(), seed, nullptr, &model);
-  episode::EpisodeRunner runner(task, io::load_tiago_chain(), demos, model);
-  std::vector<std::pair<std::string, Trajectory>> plans;
+  std::vector<std::pair<std::string, episode::MethodSpec>> methods;  // session 2's at the far target
+  std::set<int> used = {far};                                         // and the recordings they use
   std::set<std::string> seen;
   for (const Row& r : results.rows) {
     if (r.session != 2 || r.task != name || r.workspace_guard != guard || r.demo_seed != seed || r.target_id != far) continue;
     if (!seen.insert(label_of(r)).second) continue;
     const episode::MethodSpec spec = method_of(r, suite);
     if (spec.method == episode::kExternal) continue;  // a report runs no program
+    methods.emplace_back(label_of(r), spec);
+    const std::set<int> its = episode::recordings_used(task, spec, far);
+    used.insert(its.begin(), its.end());
+  }
+  const sim::ModelPtr model = sim::load_model(task.scene);
+  const std::vector<sim::Demonstration> demos = io::record_task_demos(task, io::load_tiago_chain(), seed, model, used);
+  episode::EpisodeRunner runner(task, io::load_tiago_chain(), demos, model);
+  std::vector<std::pair<std::string, Trajectory>> plans;
+  for (const auto& [label, spec] : methods) {
     const episode::TaskPlan plan = runner.plan(spec, task.target(far));
-    if (plan.degenerate.empty()) plans.emplace_back(label_of(r), plan.tool);
+    if (plan.degenerate.empty()) plans.emplace_back(label, plan.tool);
   }
   draw("plots/fig11_" + name + "_tool_xyz.png", fig11_script(suite, task, far, plans, demos[size_t(far)].tool));
   return written;

@@ -136,13 +136,15 @@ class Demonstrator {
   ~Demonstrator();
 
   /// Records the demonstration at target `target_id` for demonstrator seed `seed`: without a
-  /// scene the first take, with one the first clean take. Throws furrow::Error if the target id
-  /// is out of range, the path cannot be recorded, or (with a scene) no take is clean: the
-  /// message names the task, target, segment and contact of the first.
-  Demonstration record(int target_id, std::uint64_t seed);
+  /// scene, or not `checked`, the first take; with one the first clean take. A take depends on
+  /// its own replay only, so a recording checked is the same whichever others are. Throws
+  /// furrow::Error if the target id is out of range, the path cannot be recorded, or (checked in
+  /// a scene) no take is clean: the message names the task, target, segment and contact of the
+  /// first.
+  Demonstration record(int target_id, std::uint64_t seed, bool checked = true);
 
   /// Records at an arbitrary target position [m] (tests, session 3). `target_id` labels it.
-  Demonstration record_at(const Eigen::Vector3d& target, int target_id, std::uint64_t seed);
+  Demonstration record_at(const Eigen::Vector3d& target, int target_id, std::uint64_t seed, bool checked = true);
 
  private:
   struct Impl;

@@ -29,6 +29,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -83,6 +84,10 @@ generalize::Grid grid_of(const sim::TaskSpec& task);
 /// The demonstrations a method plans from, by target id (generalize::Method::demos; an external
 /// method's `demos`; replay: none of the database, the target's own recording).
 std::vector<int> database_targets(const sim::TaskSpec& task, const MethodSpec& spec);
+/// The recordings an episode of `spec` at grid target `target_id` stands on, which every path
+/// checks (io::record_task_demos): the target's own (its replay, NPE's reference; none when
+/// `target_id` < 0, a target off the grid or a fruit) and those the method plans from.
+std::set<int> recordings_used(const sim::TaskSpec& task, const MethodSpec& spec, int target_id);
 /// How many demonstrations the method needs recorded (DBT, Eq. 11): replay needs every target's.
 int demos_recorded(const sim::TaskSpec& task, const MethodSpec& spec);
 
@@ -234,12 +239,10 @@ inline constexpr int kPlantFruits = 5;
 sim::TaskSpec plant_task(const sim::TaskSpec& harvesting);
 /// The positions of the scene's free bodies fruit_0 .. fruit_4 [m]; furrow::Error if one is missing.
 std::vector<Eigen::Vector3d> plant_fruits(const sim::ModelPtr& model, const std::string& scene);
-/// The demonstrator at each fruit (NPE's reference there), labelled with the fruit's number;
-/// with `check_in` (the plant scene) replayed there and taken again where not clean, as the
-/// suite's check does (sim::Demonstrator).
+/// The demonstrator at each fruit (NPE's reference there), labelled with the fruit's number, not
+/// checked (the suite checks those its episodes use on the plant).
 std::vector<sim::Demonstration> plant_truth(const sim::TaskSpec& task, const kinematics::Chain& chain,
-                                            const std::vector<Eigen::Vector3d>& fruits, std::uint64_t seed,
-                                            const sim::ModelPtr* check_in = nullptr);
+                                            const std::vector<Eigen::Vector3d>& fruits, std::uint64_t seed);
 
 /// NPE (Eq. 9, mean over segments, each plan segment resampled onto the recording's), HLI
 /// (Eq. 10) and the key-pose errors of `plan` against the recording `demo`, into `r`.

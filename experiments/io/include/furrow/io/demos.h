@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -25,16 +26,25 @@ inline constexpr std::uint64_t kDefaultDemoSeed = 1;
 /// models/tiago/tiago.urdf from base_footprint to gripper_grasping_frame.
 kinematics::Chain load_tiago_chain();
 
-/// Records every target of the task (ids 0 .. n_targets - 1) with the demonstrator seed;
-/// `recorded` (if given) is called after each demonstration (progress). With `check_in` (the
-/// task's scene), each recording is replayed there and one that is not clean is taken again; a
-/// target no take of which is clean is an error naming the task, target, segment and contact
-/// (sim::Demonstrator). Every path that runs episodes records so, as the suite's check does.
+/// Records every target of the task (ids 0 .. n_targets - 1) with the demonstrator seed, each the
+/// demonstrator's first take, not checked; `recorded` (if given) is called after each
+/// demonstration (progress).
 std::vector<sim::Demonstration> record_task_demos(const sim::TaskSpec& task,
                                                   const kinematics::Chain& chain,
                                                   std::uint64_t seed,
-                                                  const std::function<void()>& recorded = {},
-                                                  const sim::ModelPtr* check_in = nullptr);
+                                                  const std::function<void()>& recorded = {});
+
+/// The same, the recordings of the targets `checked` each replayed in `scene` (the task's) and
+/// taken again where not clean; a target no take of which is clean is an error naming the task,
+/// target, segment and contact (sim::Demonstrator). Every path that runs episodes checks so the
+/// recordings it uses (episode::recordings_used), as the suite's check does: a take depends on
+/// its own replay only, so every path plans from the same takes.
+std::vector<sim::Demonstration> record_task_demos(const sim::TaskSpec& task,
+                                                  const kinematics::Chain& chain,
+                                                  std::uint64_t seed,
+                                                  const sim::ModelPtr& scene,
+                                                  const std::set<int>& checked,
+                                                  const std::function<void()>& recorded = {});
 
 /// Writes index.csv and the per-target CSVs into `dir` (created if needed). Each file appears
 /// atomically; index.csv is written last.
