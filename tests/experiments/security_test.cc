@@ -9,10 +9,13 @@
 #include <nlohmann/json.hpp>
 
 #include "furrow/io/files.h"
+#include "furrow/io/model_check.h"
 #include "furrow/suite/journal.h"
 #include "furrow/io/plot.h"
 #include "furrow/suite/suite.h"
 #include "furrow/planner/error.h"
+#include "furrow/sim/model.h"
+#include "furrow/sim/render.h"
 #include "test_util.h"
 
 namespace furrow {
@@ -224,6 +227,82 @@ TEST(Fingerprint, HoldsTheSuiteItsSeedsTheFilesAndTheVersionAndSaysWhatDiffers) 
   EXPECT_NE(b.hash, a.hash);
   EXPECT_EQ(suite::fingerprint_difference(a.parts, b.parts, "there", "here"), "suite.demo_seeds: [1] there, [2] here");
   EXPECT_EQ(suite::fingerprint_difference(a.parts, a.parts, "there", "here"), "");
+}
+
+/// A binary STL of the tetrahedron (0,0,0), (s,0,0), (0,s,0), (0,0,s) [m].
+std::string tetrahedron_stl(float s) {
+  const float v[4][3] = {{0, 0, 0}, {s, 0, 0}, {0, s, 0}, {0, 0, s}};
+  const int faces[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  std::string stl(80, ' ');
+  const std::uint32_t n = 4;
+  stl.append(reinterpret_cast<const char*>(&n), 4);
+  for (const auto& f : faces) {
+    const float normal[3] = {0, 0, 0};  // MuJoCo computes its own
+    stl.append(reinterpret_cast<const char*>(normal), 12);
+    for (int k : f) stl.append(reinterpret_cast<const char*>(v[k]), 12);
+    stl.append(2, '\0');
+  }
+  return stl;
+}
+
+// What a scene reads is what the fingerprint hashes and a suite's results copy: a mesh in
+// meshdir, also one an included file names, and a texture in texturedir, each against the main
+// file's folder, as MuJoCo 2.2 reads them; never a file of the same name where MuJoCo does not
+// look.
+TEST(ModelFiles, AreTheFilesMuJoCoReadsMeshesFromMeshdirAndTexturesFromTexturedir) {
+  const ScratchDir dir;
+  fs::create_directories(dir.file("lab/meshes"));
+  fs::create_directories(dir.file("lab/assets"));
+  fs::create_directories(dir.file("lab/parts"));
+  dir.write("lab/meshes/pot.stl", tetrahedron_stl(0.1f));
+  dir.write("lab/meshes/lid.stl", tetrahedron_stl(0.05f));
+  dir.write("lab/pot.stl", "not a mesh: MuJoCo does not read it");
+  sim::write_png(dir.file("lab/assets/grain.png"), {2, 2, std::vector<std::uint8_t>(12, 128)});
+  dir.write("lab/parts/lid.xml", R"(<mujoco><asset><mesh name="lid" file="lid.stl"/></asset></mujoco>)");
+  const std::string scene = dir.write("lab/scene.xml", R"(<mujoco>
+  <compiler meshdir="meshes" texturedir="assets"/>
+  <asset>
+    <mesh name="pot" file="pot.stl"/>
+    <texture name="grain" type="2d" file="grain.png"/>
+    <material name="soil" texture="grain"/>
+  </asset>
+  <include file="parts/lid.xml"/>
+  <worldbody>
+    <geom type="mesh" mesh="pot" material="soil"/>
+    <geom type="mesh" mesh="lid" pos="0 0 0.2"/>
+  </worldbody>
+</mujoco>)");
+  const sim::ModelPtr model = sim::load_model(scene);  // MuJoCo finds them (another reader)
+  EXPECT_EQ(model->nmesh, 2);
+  EXPECT_EQ(model->ntex, 1);
+  std::vector<std::string> files;
+  for (const std::string& f : io::model_files(scene)) files.push_back(fs::path(f).lexically_relative(dir.file("lab")).string());
+  EXPECT_EQ(files, (std::vector<std::string>{"scene.xml", "meshes/pot.stl", "assets/grain.png", "parts/lid.xml", "meshes/lid.stl"}));
+}
+
+// A suite's own task with a scene of its own: the results' copy holds the task file and all its
+// scene reads, the robot it includes and a mesh in meshdir among them, by their paths from the
+// task's folder (suite::own_task_files; Suite.ATaskFileOfOnesOwn... runs such a copy).
+TEST(ModelFiles, ASuitesOwnTaskCopiesWhatItsSceneReads) {
+  const ScratchDir dir;
+  fs::create_directories(dir.file("lab/meshes"));
+  dir.write("lab/meshes/marker.stl", tetrahedron_stl(0.1f));
+  dir.write("lab/tiago_body.xml", read_file(std::string(FURROW_MODEL_DIR) + "/tiago/tiago_body.xml"));
+  std::string scene = read_file(std::string(FURROW_MODEL_DIR) + "/scenes/seeding.xml");
+  scene.replace(scene.find("../tiago/tiago_body.xml\""), 24, "tiago_body.xml\"");
+  scene.replace(scene.find("<asset>"), 7, R"(<compiler meshdir="meshes"/><asset><mesh name="marker" file="marker.stl"/>)");
+  dir.write("lab/bed.xml", scene);
+  std::string task = read_file(std::string(FURROW_MODEL_DIR) + "/tasks/seeding.yaml");
+  task.replace(task.find("task: seeding"), 13, "task: bed").replace(task.find("scene: scenes/seeding.xml"), 25, "scene: bed.xml");
+  dir.write("lab/bed.yaml", task);
+  const suite::SuiteSpec s = suite::load_suite(dir.write("lab/suite.yaml", "suite: own\nsessions: [2]\ntasks: [bed.yaml]\ndemo_seeds: [1]\nworkspace_guard: [false]\n"
+                                                                             "methods:\n  - {method: replay}\n"));
+  std::vector<std::string> copied;
+  for (const auto& [relative, path] : suite::own_task_files(s, "bed")) {
+    copied.push_back(relative);
+    EXPECT_EQ(fs::path(path), fs::path(dir.file("lab/" + relative)).lexically_normal());
+  }
+  EXPECT_EQ(copied, (std::vector<std::string>{"bed.yaml", "bed.xml", "tiago_body.xml", "meshes/marker.stl"}));
 }
 
 }  // namespace

@@ -587,7 +587,8 @@ TEST(Suite, ATaskFileOfOnesOwnRunsAsTheEpisodeCommandRunsItAndTheResultsKeepACop
 }
 
 // A suite's own task file: inside the suite's folder, a plain file, named otherwise than
-// models/tasks' own, and a valid task (its errors name the task file).
+// models/tasks' own, and a valid task (its errors name the task file); a scene of its own reads
+// nothing outside that folder.
 TEST(Suite, ATaskFileOfOnesOwnStaysInTheSuitesFolderAndKeepsANameOfItsOwn) {
   const ScratchDir dir;
   std::filesystem::create_directories(dir.file("lab"));
@@ -597,6 +598,15 @@ TEST(Suite, ATaskFileOfOnesOwnStaysInTheSuitesFolderAndKeepsANameOfItsOwn) {
   dir.write("lab/broken.yaml", "task: broken\nscene: [\n");
   std::filesystem::create_symlink(dir.file("outside.yaml"), dir.file("lab/link.yaml"));
   ASSERT_EQ(::mkfifo(dir.file("lab/fifo.yaml").c_str(), 0600), 0);
+  // a scene of one's own that includes furrow's robot by a relative path: its results' copy, in
+  // another folder, could not reach it
+  const std::string body = std::string(FURROW_MODEL_DIR) + "/tiago/tiago_body.xml";
+  std::string scene = read_file(std::string(FURROW_MODEL_DIR) + "/scenes/seeding.xml");
+  scene.replace(scene.find("../tiago/tiago_body.xml\""), 24, std::filesystem::relative(body, dir.file("lab")).string() + "\"");
+  dir.write("lab/bed.xml", scene);
+  std::string bed = seeding;
+  bed.replace(bed.find("task: seeding"), 13, "task: bed").replace(bed.find("scene: scenes/seeding.xml"), 25, "scene: bed.xml");
+  dir.write("lab/bed.yaml", bed);
   const std::string head = "suite: own\nsessions: [2]\ntargets: [12]\ndemo_seeds: [1]\nworkspace_guard: [false]\n"
                            "methods:\n  - {method: replay}\ntasks: [";
   const std::vector<std::pair<std::string, std::string>> cases = {
@@ -607,6 +617,7 @@ TEST(Suite, ATaskFileOfOnesOwnStaysInTheSuitesFolderAndKeepsANameOfItsOwn) {
       {"link.yaml", "key 'tasks': 'link.yaml' leaves the suite file's folder"},
       {"fifo.yaml", "key 'tasks': 'fifo.yaml' is not a plain file"},
       {"broken.yaml", "lab/broken.yaml:3: malformed YAML"},
+      {"bed.yaml", body + ": read by task bed's scene " + dir.file("lab/bed.xml") + ", outside the task file's folder"},
       {"sowing", "key 'tasks': unknown task 'sowing' (a task of models/tasks/, or a task file's path ending in .yaml)"}};
   for (const auto& [entry, fragment] : cases) {
     const std::string suite = dir.write("lab/own.yaml", head + entry + "]\n");

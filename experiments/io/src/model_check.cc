@@ -61,7 +61,13 @@ bool finite_numbers(const std::string& value) {
   return finite;
 }
 
-void collect(const fs::path& file, const fs::path& main_dir, std::vector<std::string>& files) {
+/// Where MuJoCo 2.2 reads a mesh's, height field's or skin's file (meshdir) and a texture's
+/// (texturedir), against the main file's folder (2.2 has no assetdir).
+struct AssetDirs {
+  fs::path mesh, texture;
+};
+
+void collect(const fs::path& file, const fs::path& main_dir, AssetDirs& dirs, std::vector<std::string>& files) {
   if (std::find(files.begin(), files.end(), file.string()) != files.end()) return;  // an include cycle
   files.push_back(file.string());
   if (files.size() > 1000) throw Error(file.string() + ": more than 1000 files included");
@@ -88,23 +94,29 @@ void collect(const fs::path& file, const fs::path& main_dir, std::vector<std::st
     }
   }
   // MuJoCo reads a path against the main file's folder, an asset's against meshdir or texturedir:
-  // every reading (and the including file's folder) must stay inside
+  // every reading (and the including file's folder) must stay inside; an include is never read
+  // against meshdir or texturedir (the first two bases only)
   std::vector<fs::path> bases = {main_dir, file.parent_path()};
   for (const Attribute& a : paths) {
     if (a.name != "file") bases.push_back(main_dir / a.value);
+    if (a.element == "compiler" && a.name == "meshdir") dirs.mesh = a.value;
+    if (a.element == "compiler" && a.name == "texturedir") dirs.texture = a.value;
   }
   const fs::path models(FURROW_MODEL_DIR);
   for (const Attribute& a : paths) {
-    for (const fs::path& base : bases) {
-      const fs::path p = base / a.value;
+    for (size_t b = 0; b < (a.element == "include" ? 2 : bases.size()); ++b) {
+      const fs::path p = bases[b] / a.value;
       if (!within(p, models) && !within(p, main_dir)) {
         throw Error(file.string() + ":" + std::to_string(line_of(text, a.at)) + ": <" + a.element + " " + a.name +
                     "> '" + printable(a.value) + "' leaves the model's folder and models/");
       }
     }
-    const fs::path target = (main_dir / a.value).lexically_normal();
-    if (a.name != "file" || !fs::is_regular_file(target)) continue;
-    if (a.element == "include") collect(target, main_dir, files);
+    if (a.name != "file") continue;
+    const bool mesh = a.element == "mesh" || a.element == "hfield" || a.element == "skin";
+    const fs::path dir = mesh ? dirs.mesh : a.element == "texture" ? dirs.texture : fs::path();
+    const fs::path target = (main_dir / dir / a.value).lexically_normal();
+    if (!fs::is_regular_file(target)) continue;
+    if (a.element == "include") collect(target, main_dir, dirs, files);
     else if (std::find(files.begin(), files.end(), target.string()) == files.end()) files.push_back(target.string());
   }
 }
@@ -142,7 +154,8 @@ void check_array(const mjModel* m, const std::string& source, const char* field,
 std::vector<std::string> model_files(const std::string& path) {
   std::vector<std::string> files;
   const fs::path p(path);
-  collect(p, p.parent_path().empty() ? fs::path(".") : p.parent_path(), files);
+  AssetDirs dirs;
+  collect(p, p.parent_path().empty() ? fs::path(".") : p.parent_path(), dirs, files);
   return files;
 }
 

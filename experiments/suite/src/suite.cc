@@ -431,11 +431,13 @@ std::vector<std::pair<std::string, std::string>> own_task_files(const SuiteSpec&
   const std::string& file = suite.task_files.at(name);
   const fs::path folder = fs::path(file).parent_path();
   std::vector<std::pair<std::string, std::string>> out = {{fs::path(file).filename().string(), file}};
-  for (const std::string& f : io::model_files(io::load_task(file).scene)) {
-    if (io::resolves_inside(f, FURROW_MODEL_DIR)) continue;  // furrow's own scene
+  const std::string scene = io::load_task(file).scene;
+  if (io::resolves_inside(scene, FURROW_MODEL_DIR)) return out;  // furrow's scene, which the copy names as the task does
+  for (const std::string& f : io::model_files(scene)) {
     const std::string relative = fs::absolute(f).lexically_normal().lexically_relative(folder).string();
     if (relative.empty() || relative.rfind("..", 0) == 0) {
-      throw Error(f + ": read by task " + name + "'s scene, outside the task file's folder " + folder.string());
+      throw Error(f + ": read by task " + name + "'s scene " + scene + ", outside the task file's folder " + folder.string() +
+                  ": the results' copy of the task could not reach it by the same path (put a copy of it beside the scene)");
     }
     out.emplace_back(relative, f);
   }

@@ -9,8 +9,9 @@
 
 namespace furrow::io {
 
-/// The MJCF file `path` and every file it names (<include>, mesh, texture, ... `file`
-/// attributes, after meshdir / texturedir), recursively; what does not exist is left out (MuJoCo
+/// The MJCF file `path` and every file it names (<include>, mesh, hfield, skin, texture `file`
+/// attributes, read where MuJoCo 2.2 reads them: a mesh's in meshdir, a texture's in texturedir,
+/// each against the main file's folder), recursively; what does not exist is left out (MuJoCo
 /// reports it). Each must resolve inside models/ or inside the folder of `path`.
 /// \throws furrow::Error naming the file, its line and the path that leaves.
 std::vector<std::string> model_files(const std::string& path);

@@ -92,6 +92,9 @@ std::string task_file(const SuiteSpec& suite, const std::string& name);
 /// The files of the suite's own task `name` (a key of task_files) that are not furrow's: the task
 /// file, then what its scene reads beside it, each as (its path from the task file's folder, its
 /// path). A run copies them into tasks/<name>/ beside its results, and its suite.yaml names the copy.
+/// \throws furrow::Error when a scene beside the task file reads a file elsewhere, models/ too:
+/// the copy could not reach it by the same relative path (a scene of one's own holds a copy of
+/// what it includes, models/tiago/tiago_body.xml for instance).
 std::vector<std::pair<std::string, std::string>> own_task_files(const SuiteSpec& suite, const std::string& name);
 
 /// The task `name` as the suite runs it: its YAML on the suite's grid, with the suite's fit.
