@@ -555,6 +555,7 @@ Demonstrator::Demonstrator(const TaskSpec& task, const kinematics::Chain& chain,
     : impl_(std::make_unique<Impl>(task, chain)) {
   impl_->checker = std::make_unique<Executor>(task, scene);
   impl_->checker->stop_at_failure(kTrackingTol);
+  impl_->checker->hold_to_speed_limits(chain.velocity_limits());  // the execution's rule (recordings keep within kPathSpeedShare)
 }
 
 Demonstrator::~Demonstrator() = default;

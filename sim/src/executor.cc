@@ -149,6 +149,7 @@ struct Executor::Impl {
   ContactRule contact_rule;
   std::unique_ptr<Goal> goal;  ///< the task's goal (sim/src/goals/)
   std::vector<mjtNum> acc_full, force_full;  ///< nv scratch for mj_mulM
+  Eigen::VectorXd speed_limits;  ///< (8) per plan joint [m/s, rad/s]; empty: the servos take the plan as it is
   double frame_fps = 0.0;  ///< 0: no frames
   double stop_tracking_tol = 0.0;  ///< > 0: stop at the first collision or this tracking error
 
@@ -268,6 +269,13 @@ void Executor::stop_at_failure(double tracking_tolerance) {
   impl_->stop_tracking_tol = tracking_tolerance;
 }
 
+void Executor::hold_to_speed_limits(const Eigen::VectorXd& limits) {
+  if (limits.size() != kPlanJoints || !(limits.array() > 0.0).all() || !limits.allFinite()) {
+    throw furrow::Error("hold_to_speed_limits: expected 8 finite limits > 0 (torso, arm_1..7)");
+  }
+  impl_->speed_limits = limits;
+}
+
 void Executor::record_frames(double fps) {
   if (!(fps >= 0.0)) throw furrow::Error("record_frames: expected fps >= 0, got " + format_fixed(fps, 3));
   impl_->frame_fps = fps;
@@ -312,6 +320,35 @@ std::string check_plan(const JointPlan& plan, const std::string& task) {
   return "";
 }
 
+/// The plan as the robot's controller passes it to the servos (see hold_to_speed_limits): a
+/// sample's step beyond a joint's velocity limit is cut to the limit, and the target catches up
+/// when the plan slows. Sets `what` to the first joint held, when and for how long ("" if none,
+/// and then `held` is not touched).
+const JointPlan& held_to_speed_limits(const JointPlan& plan, const Eigen::VectorXd& limits, JointPlan& held,
+                                      std::string& what) {
+  const Eigen::Index n = plan.q.rows();
+  const double dt = plan.t(1) - plan.t(0);
+  int first = -1, joint = -1, samples = 0;
+  for (Eigen::Index k = 1; k < n; ++k) {
+    const Eigen::MatrixXd& now = first < 0 ? plan.q : held.q;  // the targets so far
+    for (int j = 0; j < kPlanJoints; ++j) {
+      const double step = plan.q(k, j) - now(k - 1, j), bound = limits(j) * dt;
+      if (std::abs(step) <= bound) continue;  // held.q keeps the plan's
+      if (first < 0) {
+        held = plan;
+        first = int(k);
+        joint = j;
+      }
+      held.q(k, j) = held.q(k - 1, j) + std::copysign(bound, step);
+      if (j == joint) ++samples;
+    }
+  }
+  if (first < 0) return plan;
+  what = "the controller held " + std::string(kRobotJointNames[std::size_t(joint)]) + " to its velocity limit " +
+         format_sig(limits(joint), 4) + " for " + format_sig(samples * dt, 3) + " s in all, first at t = " + format_sig(plan.t(first), 4) + " s";
+  return held;
+}
+
 }  // namespace
 
 namespace {
@@ -338,7 +375,9 @@ ExecutionResult Executor::Impl::run(const JointPlan& plan, const Eigen::Vector3d
     result.total_ms = elapsed_ms(t_start);
     return result;
   }
-  Episode e(plan, target, std::move(result));
+  JointPlan held;
+  const JointPlan& executed = speed_limits.size() ? held_to_speed_limits(plan, speed_limits, held, result.speed_limited) : plan;
+  Episode e(executed, target, std::move(result));
   reset(e);
   const double t_end = e.interp.duration() + kSettleTime;
   const int n_total = int(std::ceil(t_end / m->opt.timestep - 1e-9));

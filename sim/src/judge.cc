@@ -7,7 +7,9 @@
 
 namespace furrow::sim {
 
-Verdict judge(const ExecutionResult& e) {
+namespace {
+
+Verdict verdict(const ExecutionResult& e) {
   if (e.unstable) return {"unstable", e.unstable_message};
   if (!e.collisions.empty()) return {"collision", e.collisions.front().describe()};
   if (e.max_tracking_error > kTrackingTol) {
@@ -15,6 +17,14 @@ Verdict judge(const ExecutionResult& e) {
   }
   if (!e.goal_met) return {"goal", e.goal_detail};
   return {"", e.goal_detail};
+}
+
+}  // namespace
+
+Verdict judge(const ExecutionResult& e) {
+  Verdict v = verdict(e);
+  if (!e.speed_limited.empty()) v.detail += "; " + e.speed_limited;  // the plan was faster than the robot
+  return v;
 }
 
 std::string not_clean(const TaskSpec& task, const Demonstration& d, std::uint64_t seed, const Verdict& v,

@@ -13,6 +13,7 @@
 
 #include "furrow/io/demos.h"
 #include "furrow/io/task_yaml.h"
+#include "furrow/planner/format.h"
 
 namespace furrow::sim {
 namespace {
@@ -259,6 +260,38 @@ TEST(ExecutorTest, ExecutedToolIsAtThePlansRate) {
   // the first sample is the home state, where the plan starts (encoder noise aside)
   EXPECT_LT((r.executed_tool.values.row(0).head<3>() - c.demo.tool.values.row(0).head<3>()).norm(),
             1e-3);
+}
+
+// Tiago's controller passes the plan on with each joint's step held to its velocity limit
+// (Executor::hold_to_speed_limits). A plan within the limits (a recording, at 80 % of them) is
+// executed bit for bit as without the rule; a torso step of 3 cm in 0.2 s (0.15 m/s, limit
+// 0.07) is held to the limit, so the target lags and catches up after 0.03 / 0.07 = 0.43 s:
+// 42 samples of 10 ms held, and the executed torso never moves much faster than its limit.
+TEST(ExecutorTest, TheControllerHoldsAPlanToTheSpeedLimitsAndExecutesOneWithinThemAsItIs) {
+  const TaskCase& c = task_case("seeding");
+  const kinematics::Chain chain = io::load_tiago_chain();
+  const double limit = chain.velocity_limits()(0);
+  ASSERT_EQ(limit, 0.07);
+  Executor free_servos(c.task, c.model), held(c.task, c.model);
+  held.hold_to_speed_limits(chain.velocity_limits());
+  const JointPlan plan = plan_from_demonstration(c.demo);
+  const ExecutionResult a = free_servos.run(plan, c.demo.target), b = held.run(plan, c.demo.target);
+  EXPECT_EQ(b.speed_limited, "");
+  ASSERT_EQ(a.executed_tool.values.size(), b.executed_tool.values.size());
+  EXPECT_EQ(std::memcmp(a.executed_tool.values.data(), b.executed_tool.values.data(),
+                        sizeof(double) * std::size_t(a.executed_tool.values.size())), 0);
+
+  JointPlan fast = plan;
+  const Eigen::Index k0 = plan.q.rows() / 3;
+  const double sign = plan.q(k0, 0) > 0.175 ? -1.0 : 1.0;  // inside the torso's 0 .. 0.35 m
+  for (Eigen::Index k = k0 + 1; k < fast.q.rows(); ++k) fast.q(k, 0) += sign * 0.03 * std::min(1.0, double(k - k0) / 20.0);
+  const ExecutionResult over = free_servos.run(fast, c.demo.target), limited = held.run(fast, c.demo.target);
+  EXPECT_EQ(over.speed_limited, "");
+  EXPECT_EQ(limited.speed_limited, "the controller held torso_lift_joint to its velocity limit 0.07 for 0.42 s in all, first at t = " +
+                                       format_sig(plan.t(k0 + 1), 4) + " s");
+  constexpr double kServoOvershoot = 1.15;  // the servo passes its held target's speed by this share (measured 1.09)
+  EXPECT_GT(over.peak_joint_speed(0), 1.5 * limit);
+  EXPECT_LT(limited.peak_joint_speed(0), kServoOvershoot * limit) << over.peak_joint_speed(0);
 }
 
 }  // namespace

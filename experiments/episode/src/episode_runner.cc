@@ -287,6 +287,7 @@ struct EpisodeRunner::Impl {
       : task(t), chain(c), shared_demos(std::move(d)), demos(non_null(shared_demos)), executor(t, model),
         postures(t, c), arm(c, non_null(shared_demos).empty() ? 0.01 : non_null(shared_demos).front().tool.dt()) {
     executor.stop_at_failure(sim::kTrackingTol);  // a collision or a tracking failure ends the run
+    executor.hold_to_speed_limits(chain.velocity_limits());  // as Tiago's controller does
     for (size_t i = 0; i < demos.size(); ++i) {
       if (demos[i].target_id != static_cast<int>(i)) {
         throw Error(task.source + ": demonstration " + std::to_string(i) + " is for target " +
@@ -708,8 +709,9 @@ struct EpisodeRunner::Impl {
     out.paper_success = out.max_workspace_violation == 0.0;
   }
 
-  /// The paper's workspace rule and the planned joint speeds of a finished plan; a joint step
-  /// faster than its URDF limit fails the plan `ik`.
+  /// The paper's workspace rule and the planned joint speeds of a finished plan. A joint step
+  /// faster than its URDF limit is no failure of the plan: the controller holds it to the limit
+  /// (sim::Executor::hold_to_speed_limits), and the execution says what that costs.
   void measure_plan(TaskPlan& out) const {
     for (int k = 0; k < out.tool.n_samples(); ++k) {
       out.max_workspace_violation =
@@ -720,15 +722,7 @@ struct EpisodeRunner::Impl {
     for (Eigen::Index k = 1; k < out.joints.rows(); ++k) {
       for (int j = 0; j < chain.n_joints(); ++j) {
         const double speed = std::abs(out.joints(k, j) - out.joints(k - 1, j)) / step;
-        const double ratio = speed / chain.velocity_limits()(j);
-        if (ratio > 1.0 && out.ik_reason.empty()) {
-          out.ik_reason = "ik";
-          out.ik_fail_sample = static_cast<int>(k);
-          out.ik_detail = "joint '" + chain.joints()[j].name + "' would move at " + format_sig(speed, 4) + " per s between samples " +
-                          std::to_string(k - 1) + " and " + std::to_string(k) + " (t = " + format_sig(out.tool.t(k), 4) +
-                          " s), over its velocity limit " + format_sig(chain.velocity_limits()(j), 4);
-        }
-        out.max_joint_speed_ratio = std::max(out.max_joint_speed_ratio, ratio);
+        out.max_joint_speed_ratio = std::max(out.max_joint_speed_ratio, speed / chain.velocity_limits()(j));
       }
     }
   }

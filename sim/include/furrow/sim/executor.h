@@ -17,6 +17,9 @@
 ///    ends); the feedforward acceleration is the linear interpolation of the knot accelerations
 ///    (central differences of the knot velocities: a 5-point stencil, 4x less encoder noise
 ///    than the spline's own second derivative).
+///  - Speed limits (hold_to_speed_limits, which furrow's runs and the demonstrator's check set):
+///    the plan's q as Tiago's controller passes it on, each sample's step held to the joint's
+///    velocity limit; a plan within the limits is unchanged.
 ///  - Control: ctrl = q_des(t) for the torso and arm servos, and on the robot dofs
 ///    qfrc_applied = qfrc_bias + (kv + damping) qd_des + M(q) qdd_des (gravity/Coriolis
 ///    compensation, the servo's and the joint's velocity lag, and the inertial load).
@@ -90,6 +93,7 @@ struct ExecutionResult {
   bool unstable = false;          ///< MuJoCo raised a warning (or NaN): the run stopped there
   std::string unstable_message;   ///< e.g. "mjWARN_BADQACC at t = 3.2 s"
   double max_tracking_error = 0;  ///< max |grasp site - planned tool position| over the run [m]
+  std::string speed_limited;      ///< "" or the first joint hold_to_speed_limits held back, when, how long
   Eigen::VectorXd peak_joint_speed;  ///< (8) largest |qd| of torso and arm_1..7 over the run [m/s, rad/s]
   std::vector<ContactEvent> contacts;    ///< every judged contact pair (contacts.h), first touch first
   std::vector<ContactEvent> collisions;  ///< those that broke the contact rule, earliest first
@@ -122,6 +126,14 @@ class Executor {
   /// is then false, collisions hold the first one). 0 (the default): run every plan to its end.
   /// \throws furrow::Error if the tolerance is negative.
   void stop_at_failure(double tracking_tolerance);
+
+  /// Pass the plan to the servos as Tiago's controller does (ros_control's position saturation):
+  /// a joint's target moves by at most its velocity limit (`limits`, the URDF's, torso then
+  /// arm_1..7 [m/s, rad/s]) per plan sample, and catches up with the plan when it slows. A plan
+  /// a little too fast then lags a little; one far too fast leaves its path, and fails tracking
+  /// or its goal. A plan within the limits is executed exactly as before. Off by default.
+  /// \throws furrow::Error unless there are 8 finite limits > 0.
+  void hold_to_speed_limits(const Eigen::VectorXd& limits);
 
   /// Record a StateFrame every 1/fps of simulated time from t = 0 (and the last state) in
   /// ExecutionResult::frames; 0 (the default) records none. \throws furrow::Error if fps < 0.
