@@ -17,8 +17,9 @@
 /// Execution, the same for every method (sim/arm_ik.h): hand paths are mapped onto the arm by
 /// warm-started IK within the joint limits and within kPathSpeedShare of the joints' velocity
 /// limits, the null space leaning toward the task's working posture at the target (a function of
-/// the target alone); joint-space moves are executed as planned. A planned joint step faster than
-/// its URDF velocity limit is never executed: the episode fails `ik` there.
+/// the target alone); joint-space moves are executed as planned. The servos get the plan as
+/// Tiago's controller passes it on, each joint's step held to its URDF velocity limit
+/// (sim::Executor::hold_to_speed_limits): a plan too fast lags, and its execution is judged.
 ///
 /// `replay` executes the target's own recorded joints as they are: the ceiling of every method.
 ///
