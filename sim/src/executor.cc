@@ -322,31 +322,26 @@ std::string check_plan(const JointPlan& plan, const std::string& task) {
 
 /// The plan as the robot's controller passes it to the servos (see hold_to_speed_limits): a
 /// sample's step beyond a joint's velocity limit is cut to the limit, and the target catches up
-/// when the plan slows. Sets `what` to the first joint held, when and for how long ("" if none,
-/// and then `held` is not touched).
-const JointPlan& held_to_speed_limits(const JointPlan& plan, const Eigen::VectorXd& limits, JointPlan& held,
-                                      std::string& what) {
-  const Eigen::Index n = plan.q.rows();
-  const double dt = plan.t(1) - plan.t(0);
+/// when the plan slows. Says which joint was held first, when and for how long ("" if none).
+std::string hold_to_limits(JointPlan& held, const Eigen::VectorXd& limits) {
+  const double dt = held.t(1) - held.t(0);
   int first = -1, joint = -1, samples = 0;
-  for (Eigen::Index k = 1; k < n; ++k) {
-    const Eigen::MatrixXd& now = first < 0 ? plan.q : held.q;  // the targets so far
+  for (Eigen::Index k = 1; k < held.q.rows(); ++k) {
     for (int j = 0; j < kPlanJoints; ++j) {
-      const double step = plan.q(k, j) - now(k - 1, j), bound = limits(j) * dt;
-      if (std::abs(step) <= bound) continue;  // held.q keeps the plan's
+      const double step = held.q(k, j) - held.q(k - 1, j), bound = limits(j) * dt;
+      if (std::abs(step) <= bound) continue;  // the plan's own sample, untouched
+      held.q(k, j) = held.q(k - 1, j) + std::copysign(bound, step);
       if (first < 0) {
-        held = plan;
         first = int(k);
         joint = j;
       }
-      held.q(k, j) = held.q(k - 1, j) + std::copysign(bound, step);
       if (j == joint) ++samples;
     }
   }
-  if (first < 0) return plan;
-  what = "the controller held " + std::string(kRobotJointNames[std::size_t(joint)]) + " to its velocity limit " +
-         format_sig(limits(joint), 4) + " for " + format_sig(samples * dt, 3) + " s in all, first at t = " + format_sig(plan.t(first), 4) + " s";
-  return held;
+  if (first < 0) return "";
+  return "the controller held " + std::string(kRobotJointNames[std::size_t(joint)]) + " to its velocity limit " +
+         format_sig(limits(joint), 4) + " for " + format_sig(samples * dt, 3) + " s in all, first at t = " +
+         format_sig(held.t(first), 4) + " s";
 }
 
 }  // namespace
@@ -375,9 +370,9 @@ ExecutionResult Executor::Impl::run(const JointPlan& plan, const Eigen::Vector3d
     result.total_ms = elapsed_ms(t_start);
     return result;
   }
-  JointPlan held;
-  const JointPlan& executed = speed_limits.size() ? held_to_speed_limits(plan, speed_limits, held, result.speed_limited) : plan;
-  Episode e(executed, target, std::move(result));
+  JointPlan held = plan;
+  if (speed_limits.size()) result.speed_limited = hold_to_limits(held, speed_limits);
+  Episode e(held, target, std::move(result));
   reset(e);
   const double t_end = e.interp.duration() + kSettleTime;
   const int n_total = int(std::ceil(t_end / m->opt.timestep - 1e-9));

@@ -709,22 +709,14 @@ struct EpisodeRunner::Impl {
     out.paper_success = out.max_workspace_violation == 0.0;
   }
 
-  /// The paper's workspace rule and the planned joint speeds of a finished plan. A joint step
-  /// faster than its URDF limit is no failure of the plan: the controller holds it to the limit
-  /// (sim::Executor::hold_to_speed_limits), and the execution says what that costs.
+  /// The paper's workspace rule of a finished plan. (A joint step faster than its URDF limit is no
+  /// failure of the plan: the controller holds it to the limit, sim::Executor::hold_to_speed_limits.)
   void measure_plan(TaskPlan& out) const {
     for (int k = 0; k < out.tool.n_samples(); ++k) {
       out.max_workspace_violation =
           std::max(out.max_workspace_violation, task.workspace.violation(out.tool.values.row(k).head<3>().transpose()));
     }
     out.paper_success = out.max_workspace_violation == 0.0;
-    const double step = out.tool.n_samples() > 1 ? out.tool.dt() : 1.0;
-    for (Eigen::Index k = 1; k < out.joints.rows(); ++k) {
-      for (int j = 0; j < chain.n_joints(); ++j) {
-        const double speed = std::abs(out.joints(k, j) - out.joints(k - 1, j)) / step;
-        out.max_joint_speed_ratio = std::max(out.max_joint_speed_ratio, speed / chain.velocity_limits()(j));
-      }
-    }
   }
 
   void map_onto_robot(TaskPlan& p, const Eigen::Vector3d& target) {

@@ -119,7 +119,6 @@ struct TaskPlan {
   std::string ik_reason;            ///< "", "ik" or "joint-limit": the arm cannot follow the plan
   std::string ik_detail;            ///< where and why
   int ik_fail_sample = -1;          ///< the sample ik_reason is about (first one), -1 if none
-  double max_joint_speed_ratio = 0.0;  ///< largest planned joint speed over its URDF limit
   double ik_ms = 0.0;               ///< time spent mapping the plan onto the robot [ms]
 };
 
