@@ -247,6 +247,7 @@ struct Executor::Impl {
   bool step(Episode& e, double t);
   void update_poses(const Episode& e);
   void carry_held_object(Episode& e);
+  void move_tool_with_hold(const JointPlan& plan, JointPlan& held);
   void record_samples(Episode& e, double t_now);
   void record_frame(Episode& e, bool last);
   bool has_failed(const Episode& e) const;
@@ -372,6 +373,7 @@ ExecutionResult Executor::Impl::run(const JointPlan& plan, const Eigen::Vector3d
   }
   JointPlan held = plan;
   if (speed_limits.size()) result.speed_limited = hold_to_limits(held, speed_limits);
+  if (!result.speed_limited.empty()) move_tool_with_hold(plan, held);
   Episode e(held, target, std::move(result));
   reset(e);
   const double t_end = e.interp.duration() + kSettleTime;
@@ -605,6 +607,22 @@ void Executor::Impl::carry_held_object(Episode& e) {
     e.detached[hu] = true;
     e.detach_time[hu] = d->time;
     e.event_log.push_back("detached " + objects[hu].name + " at t " + format_fixed(d->time, 2));
+  }
+}
+
+/// The servos follow the held plan, so that is what tracking measures: each held sample's planned
+/// tool position moves by as much as the hold moved the grasp site (forward kinematics on `data`,
+/// which reset() then resets to the keyframe). The other samples keep the plan's own.
+void Executor::Impl::move_tool_with_hold(const JointPlan& plan, JointPlan& held) {
+  mjData* d = data.get();
+  const auto site_at = [&](const JointPlan& p, Eigen::Index k) {
+    for (int j = 0; j < kPlanJoints; ++j) d->qpos[robot.joint_qpos_adr[std::size_t(j)]] = p.q(k, j);
+    mj_kinematics(m, d);
+    return detail::site_position(d, robot.grasp_site);
+  };
+  for (Eigen::Index k = 0; k < held.q.rows(); ++k) {
+    if (held.q.row(k) == plan.q.row(k)) continue;
+    held.tool.row(k) += (site_at(held, k) - site_at(plan, k)).transpose();
   }
 }
 

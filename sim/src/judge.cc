@@ -13,7 +13,8 @@ Verdict verdict(const ExecutionResult& e) {
   if (e.unstable) return {"unstable", e.unstable_message};
   if (!e.collisions.empty()) return {"collision", e.collisions.front().describe()};
   if (e.max_tracking_error > kTrackingTol) {
-    return {"tracking", "the grasp site left the plan by " + format_sig(e.max_tracking_error, 4) + " m"};
+    const std::string plan = e.speed_limited.empty() ? "the plan" : "the plan as held";
+    return {"tracking", "the grasp site left " + plan + " by " + format_sig(e.max_tracking_error, 4) + " m"};
   }
   if (!e.goal_met) return {"goal", e.goal_detail};
   return {"", e.goal_detail};

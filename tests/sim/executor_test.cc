@@ -284,14 +284,41 @@ TEST(ExecutorTest, TheControllerHoldsAPlanToTheSpeedLimitsAndExecutesOneWithinTh
   JointPlan fast = plan;
   const Eigen::Index k0 = plan.q.rows() / 3;
   const double sign = plan.q(k0, 0) > 0.175 ? -1.0 : 1.0;  // inside the torso's 0 .. 0.35 m
-  for (Eigen::Index k = k0 + 1; k < fast.q.rows(); ++k) fast.q(k, 0) += sign * 0.03 * std::min(1.0, double(k - k0) / 20.0);
+  // a 3 cm torso bump in the air, where the plan holds the torso still: 0.2 s one way, 0.25 s
+  // there (the held target arrives after 0.43 s), 0.2 s back
+  const Eigen::VectorXd still = plan.q.col(0).segment(k0, 90);
+  const double dt = plan.t(1) - plan.t(0);
+  ASSERT_EQ(dt, 0.01);
+  // still, to the recording's noise: under a fifth of a held step
+  ASSERT_LT((still.tail(89) - still.head(89)).cwiseAbs().maxCoeff(), 0.2 * limit * dt);
+  const auto ramp = [](Eigen::Index k) { return std::clamp(double(k) / 20.0, 0.0, 1.0); };
+  for (Eigen::Index k = k0 + 1; k < fast.q.rows(); ++k) {
+    fast.q(k, 0) += sign * 0.03 * (ramp(k - k0) - ramp(k - k0 - 45));
+    // the plan's tool moves with its q (the URDF chain's forward kinematics, not MuJoCo's)
+    const Eigen::VectorXd q = fast.q.row(k).transpose(), q0 = plan.q.row(k).transpose();
+    fast.tool.row(k) += (chain.pose(q, "gripper_grasping_frame").translation() -
+                         chain.pose(q0, "gripper_grasping_frame").translation()).transpose();
+  }
   const ExecutionResult over = free_servos.run(fast, c.demo.target), limited = held.run(fast, c.demo.target);
   EXPECT_EQ(over.speed_limited, "");
-  EXPECT_EQ(limited.speed_limited, "the controller held torso_lift_joint to its velocity limit 0.07 for 0.42 s in all, first at t = " +
+  // each way, 42 samples (0.01 s) at the limit and one short of it: 3 cm / (0.07 m/s x 0.01 s) = 42.9
+  EXPECT_EQ(limited.speed_limited, "the controller held torso_lift_joint to its velocity limit 0.07 for 0.84 s in all, first at t = " +
                                        format_sig(plan.t(k0 + 1), 4) + " s");
   constexpr double kServoOvershoot = 1.15;  // the servo passes its held target's speed by this share (measured 1.09)
   EXPECT_GT(over.peak_joint_speed(0), 1.5 * limit);
   EXPECT_LT(limited.peak_joint_speed(0), kServoOvershoot * limit) << over.peak_joint_speed(0);
+
+  // the held torso lags the plan by up to 3 cm - 0.2 s x 0.07 m/s = 1.6 cm, but follows its held
+  // target as closely as it follows a feasible plan: tracking measures the servos against what
+  // the controller gave them
+  double lag = 0.0;
+  for (Eigen::Index k = 0; k < fast.q.rows(); ++k) {
+    lag = std::max(lag, (limited.executed_tool.values.row(k).head<3>() - fast.tool.row(k)).norm());
+  }
+  constexpr double kHeldLag = 0.03 - 0.2 * 0.07, kServoTracking = 0.005;  // [m]
+  EXPECT_GT(lag, kHeldLag - kServoTracking);
+  EXPECT_LT(limited.max_tracking_error, kServoTracking) << lag;
+  EXPECT_LT(b.max_tracking_error, kServoTracking);
 }
 
 }  // namespace

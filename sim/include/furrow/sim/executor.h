@@ -19,7 +19,7 @@
 ///    than the spline's own second derivative).
 ///  - Speed limits (hold_to_speed_limits, which furrow's runs and the demonstrator's check set):
 ///    the plan's q as Tiago's controller passes it on, each sample's step held to the joint's
-///    velocity limit; a plan within the limits is unchanged.
+///    velocity limit, and the planned tool moved with it; a plan within the limits is unchanged.
 ///  - Control: ctrl = q_des(t) for the torso and arm servos, and on the robot dofs
 ///    qfrc_applied = qfrc_bias + (kv + damping) qd_des + M(q) qdd_des (gravity/Coriolis
 ///    compensation, the servo's and the joint's velocity lag, and the inertial load).
@@ -92,7 +92,7 @@ struct StateFrame {
 struct ExecutionResult {
   bool unstable = false;          ///< MuJoCo raised a warning (or NaN): the run stopped there
   std::string unstable_message;   ///< e.g. "mjWARN_BADQACC at t = 3.2 s"
-  double max_tracking_error = 0;  ///< max |grasp site - planned tool position| over the run [m]
+  double max_tracking_error = 0;  ///< max |grasp site - planned tool position (as held)| over the run [m]
   std::string speed_limited;      ///< "" or the first joint hold_to_speed_limits held back, when, how long
   Eigen::VectorXd peak_joint_speed;  ///< (8) largest |qd| of torso and arm_1..7 over the run [m/s, rad/s]
   std::vector<ContactEvent> contacts;    ///< every judged contact pair (contacts.h), first touch first
@@ -130,8 +130,10 @@ class Executor {
   /// Pass the plan to the servos as Tiago's controller does (ros_control's position saturation):
   /// a joint's target moves by at most its velocity limit (`limits`, the URDF's, torso then
   /// arm_1..7 [m/s, rad/s]) per plan sample, and catches up with the plan when it slows. A plan
-  /// a little too fast then lags a little; one far too fast leaves its path, and fails tracking
-  /// or its goal. A plan within the limits is executed exactly as before. Off by default.
+  /// a little too fast then lags a little; one far too fast leaves its path, and fails by a
+  /// collision or its goal. Tracking is measured against the plan as held, the servos' command
+  /// (each held sample's tool moved by as much as the hold moved the grasp site). A plan within
+  /// the limits is executed exactly as before. Off by default.
   /// \throws furrow::Error unless there are 8 finite limits > 0.
   void hold_to_speed_limits(const Eigen::VectorXd& limits);
 

@@ -4,7 +4,8 @@
 /// The first of, in this order:
 ///   unstable   MuJoCo warned or went non-finite (the run stopped there)
 ///   collision  a contact broke the contact rule (contacts.h)
-///   tracking   the grasp site left the plan by more than kTrackingTol
+///   tracking   the grasp site left the plan (as the controller held it to the speed limits:
+///              the servos' command) by more than kTrackingTol
 ///   goal       the task's goal was not met (the task file names its goal type; what each
 ///              type measures: sim/src/goals/<type>.cc)
 /// After the key pose, an execution stops at its first collision or tracking failure
