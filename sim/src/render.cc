@@ -187,8 +187,8 @@ constexpr int kQualityShadowSize = 1024;
 // --jobs 1 and 2). So the thread that draws rasterizes its frames itself (LP_NUM_THREADS=0,
 // unless it is set), set in static initialisation: before main starts any thread or Mesa reads
 // it. A suite rendered on 2 threads then takes about 1.25x as long as with llvmpipe's threads
-// (README, Rendering).
-[[maybe_unused]] const bool kOneRasterizerThread = ::setenv("LP_NUM_THREADS", "0", 0) == 0;
+// (README, Rendering). The programs furrow starts do not inherit it (variables_set_for_rendering).
+const bool kSetOneRasterizerThread = std::getenv("LP_NUM_THREADS") == nullptr && ::setenv("LP_NUM_THREADS", "0", 1) == 0;
 
 // MuJoCo loads its GL entry points (GLAD) in the first mjr_makeContext of the process, and
 // Mesa's context creation is not documented as reentrant: creating and destroying contexts is
@@ -219,6 +219,11 @@ void flip_rows(const std::vector<unsigned char>& bottom_up, RgbImage& image) {
 }
 
 }  // namespace
+
+std::vector<std::string> variables_set_for_rendering() {
+  if (kSetOneRasterizerThread) return {"LP_NUM_THREADS"};
+  return {};
+}
 
 struct OffscreenRenderer::Impl {
   const ModelPtr& model;

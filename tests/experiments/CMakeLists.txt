@@ -36,6 +36,11 @@ add_dependencies(ground_truth_test furrow)
 # external methods: a researcher's program, REQUEST.json in, PLAN.csv out (docs/methods.md)
 furrow_add_test(external_method_test SOURCES external_method_test.cc LIBS furrow_experiments)
 target_compile_definitions(external_method_test PRIVATE FURROW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# the same test where the user set LP_NUM_THREADS: furrow keeps it, and so does the child
+add_test(NAME RunProcess.AChildKeepsTheUsersOwnLpNumThreads
+         COMMAND external_method_test --gtest_filter=RunProcess.AChildGetsTheUsersEnvironmentWithoutWhatFurrowSetForItsRendering)
+set_tests_properties(RunProcess.AChildKeepsTheUsersOwnLpNumThreads PROPERTIES ENVIRONMENT LP_NUM_THREADS=3
+                     PASS_REGULAR_EXPRESSION "\\[  PASSED  \\] 1 test\\.")
 furrow_add_test(html_test SOURCES html_test.cc LIBS furrow_experiments)
 # results/<suite>/index.html in a real browser (Debian's chromium, headless; ./furrow test
 # installs it): a rendered run's page, its filters, its media, a screenshot

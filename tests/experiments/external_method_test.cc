@@ -15,12 +15,15 @@
 #include <cstring>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
 #include <thread>
 
 #include "furrow/io/csv.h"
 #include "furrow/io/process.h"
 #include "furrow/planner/error.h"
 #include "furrow/sim/demonstrator.h"
+#include "furrow/sim/render.h"
 #include "test_util.h"
 
 namespace furrow::io {
@@ -382,6 +385,34 @@ TEST(RunProcess, PlainOverloadFeedsStdinAndCollectsBothStreams) {
   const ProcessResult missing = run_process({"furrow-no-such-program"});
   EXPECT_FALSE(missing.started);
   EXPECT_EQ(missing.spawn_error, ENOENT);
+}
+
+/// The lines `env` printed, as a set.
+std::set<std::string> env_lines(const std::string& out) {
+  std::set<std::string> lines;
+  std::istringstream in(out);
+  for (std::string line; std::getline(in, line);) lines.insert(line);
+  return lines;
+}
+
+// furrow's rendering sets LP_NUM_THREADS=0 for itself where the user had not set it; ctest runs
+// this test a second time with the user's own (LP_NUM_THREADS=3), which a child does inherit
+TEST(RunProcess, AChildGetsTheUsersEnvironmentWithoutWhatFurrowSetForItsRendering) {
+  ASSERT_EQ(::setenv("FURROW_TEST_INHERITED", "yes", 1), 0);
+  const ProcessResult r = run_process({"env"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::set<std::string> child = env_lines(r.out);
+  EXPECT_EQ(child.count("FURROW_TEST_INHERITED=yes"), 1u);
+  const char* ours = std::getenv("LP_NUM_THREADS");
+  ASSERT_NE(ours, nullptr);
+  const std::vector<std::string> furrows = sim::variables_set_for_rendering();
+  if (furrows.empty()) {
+    EXPECT_EQ(child.count("LP_NUM_THREADS=" + std::string(ours)), 1u) << r.out;
+  } else {
+    EXPECT_EQ(furrows, std::vector<std::string>{"LP_NUM_THREADS"});
+    EXPECT_STREQ(ours, "0");
+    for (const std::string& line : child) EXPECT_NE(line.rfind("LP_NUM_THREADS=", 0), 0u) << line;
+  }
 }
 
 TEST(RunProcess, OptionsSetTheFolderAndTheTimeout) {

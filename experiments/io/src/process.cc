@@ -13,8 +13,10 @@
 #include <chrono>
 #include <cstdlib>
 #include <mutex>
+#include <string_view>
 
 #include "furrow/io/csv.h"
+#include "furrow/sim/render.h"
 
 extern char** environ;
 
@@ -26,6 +28,21 @@ namespace {
 void kill_group(pid_t pid) {
   ::kill(-pid, SIGKILL);
   ::kill(pid, SIGKILL);
+}
+
+/// furrow's environment as the user gave it: without what furrow set for its own rendering.
+std::vector<char*> child_environment() {
+  const std::vector<std::string> own = sim::variables_set_for_rendering();
+  std::vector<char*> env;
+  for (char** e = environ; *e; ++e) {
+    const std::string_view entry(*e);
+    const bool furrows = std::any_of(own.begin(), own.end(), [&](const std::string& name) {
+      return entry.size() > name.size() && entry.compare(0, name.size(), name) == 0 && entry[name.size()] == '=';
+    });
+    if (!furrows) env.push_back(*e);
+  }
+  env.push_back(nullptr);
+  return env;
 }
 
 /// run_process's body. `options` null: the historical behaviour (furrow's process group, no
@@ -77,7 +94,8 @@ ProcessResult run(const std::vector<std::string>& argv, const std::string& input
   args.push_back(nullptr);
   pid_t pid = -1;
   const auto start = std::chrono::steady_clock::now();
-  const int rc = ::posix_spawnp(&pid, args[0], &actions, &attr, args.data(), environ);
+  std::vector<char*> env = child_environment();
+  const int rc = ::posix_spawnp(&pid, args[0], &actions, &attr, args.data(), env.data());
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attr);
   for (int fd : {in[0], out[1], err[1]}) ::close(fd);

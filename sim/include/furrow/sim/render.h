@@ -158,6 +158,11 @@ class OffscreenRenderer {
   std::string gl_renderer_;
 };
 
+/// The environment variables furrow set for its own rendering, in static initialisation, where
+/// the user had not set them (LP_NUM_THREADS=0: see sim/src/render.cc). The programs it starts
+/// do not inherit them (io::run_process).
+std::vector<std::string> variables_set_for_rendering();
+
 /// GL_RENDERER of a throwaway OSMesa context (for manifests), e.g. "llvmpipe (LLVM 15.0.6,
 /// 256 bits)". \throws furrow::Error "offscreen rendering unavailable: ..." without GL.
 std::string probe_gl_renderer();

@@ -30,6 +30,8 @@ struct ProcessOptions {
 /// Runs argv[0] (looked up in PATH) with `argv`, writes `input` to its stdin and closes it, and
 /// collects stdout and stderr until it exits. Its stdin, stdout and stderr are pipes; it inherits
 /// no other descriptor of furrow's (they are opened close-on-exec) and SIGPIPE at its default.
+/// Its environment is furrow's without what furrow set for its own rendering
+/// (sim::variables_set_for_rendering).
 ProcessResult run_process(const std::vector<std::string>& argv, const std::string& input = "");
 
 /// The same, in `options.cwd` and under `options.timeout_s`. The child leads a process group of
