@@ -29,10 +29,12 @@
 namespace furrow::episode {
 namespace {
 
-/// A planned sample the IK reaches within these counts as reached [m], [rad]. The executor's
-/// servos track to about 1 cm, so 2 mm of IK error is well inside what execution adds; the
-/// orientation may give where the arm cannot hold it, as the demonstrator's wrist does.
-constexpr double kIkPositionTol = 2e-3;
+/// A planned sample the IK reaches within these counts as reached [m], [rad]; the plan is then
+/// executed in the IK's configurations and judged by what they do. Farther than the executed hand
+/// may leave the plan (kTrackingTol), it fails `ik` (or `joint-limit`) unexecuted: its execution
+/// could only fail tracking. The orientation may give where the arm cannot hold it, as the
+/// demonstrator's wrist does.
+constexpr double kIkPositionTol = sim::kTrackingTol;
 constexpr double kIkOrientationTol = 0.5;
 /// HLI's accelerations are second differences over this many samples (50 ms at 100 Hz): over a
 /// single 10 ms step the demos' encoder noise (5e-5 rad) alone would give ~2 m/s^2.

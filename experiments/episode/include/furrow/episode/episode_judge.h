@@ -6,7 +6,8 @@
 ///   degenerate   a conventional fit is undefined (a demo DoF with g == y0)
 ///   workspace    a planned sample outside the task's workspace box (the paper's own rule, also
 ///                reported alone as paper_success); with the guard, the plan was clamped instead
-///   ik           a planned sample the arm cannot reach
+///   ik           a planned sample the arm cannot reach within kTrackingTol, the distance the
+///                executed hand may leave the plan (nearer, the plan is executed as the IK has it)
 ///   joint-limit  ... because a joint is pinned at its limit
 ///   then, for a plan that passed all of these, the execution's verdict (sim::judge, the same
 ///   rule that checks the demonstrations' replays): unstable, collision, tracking, goal
