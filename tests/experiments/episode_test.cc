@@ -8,6 +8,7 @@
 #include "furrow/io/demos.h"
 #include "furrow/episode/episode_runner.h"
 #include "furrow/io/task_yaml.h"
+#include "furrow/sim/judge.h"
 #include "furrow/sim/model.h"
 #include "test_util.h"
 
@@ -171,6 +172,49 @@ TEST(Episode, APlanTheServosCannotFollowIsATrackingFailure) {
   sim::Executor executor(f.task, f.model);
   const sim::ExecutionResult r = executor.run(plan, f.demos[12].target);
   EXPECT_GT(r.max_tracking_error, 0.02);  // the episode's tracking threshold
+}
+
+// The arm's IK may miss a planned hand pose by what the executed hand may leave the plan
+// (sim::kTrackingTol): such a plan is executed; one it misses by more fails ik unexecuted. The
+// misses are measured apart from the IK's own verdict, by the chain's forward kinematics.
+TEST(Episode, APlanTheArmReachesWithinTheTrackingToleranceIsExecuted) {
+  Fixture& f = fixture("seeding");
+  const sim::Demonstration& d = f.demos[12];
+  io::ExternalPlan hand;
+  hand.ok = true;
+  hand.plan = d.tool;
+  hand.segment_end = d.segment_end;
+  const auto miss = [&](const TaskPlan& p) {
+    double worst = 0.0;
+    for (Eigen::Index k = 0; k < p.joints.rows(); ++k) {
+      const Eigen::Vector3d at = f.chain.pose(p.joints.row(k).transpose(), "gripper_grasping_frame").translation();
+      worst = std::max(worst, (at - p.tool.values.row(k).head<3>().transpose()).norm());
+    }
+    return worst;
+  };
+  const TaskPlan as_recorded = f.runner->plan_from_samples(hand, d.target);
+  ASSERT_EQ(as_recorded.ik_reason, "") << as_recorded.ik_detail;
+  ASSERT_LT(miss(as_recorded), 1e-3);
+  // the hand jumps up at one sample, farther than the arm moves in one (80 % of its joint speeds)
+  constexpr double kOldTolerance = 0.002;  // [m]: the IK's before the rule
+  const Eigen::Index k = d.segment_end.front() + (d.segment_end[1] - d.segment_end.front()) / 2;
+  int executed = 0, refused = 0;
+  for (double jump : {0.01, 0.02, 0.03, 0.04, 0.06, 0.08, 0.12}) {
+    io::ExternalPlan spiked = hand;
+    spiked.plan.values(k, 2) += jump;
+    const TaskPlan p = f.runner->plan_from_samples(spiked, d.target);
+    const double m = miss(p);
+    if (m > kOldTolerance && m < sim::kTrackingTol) {
+      EXPECT_EQ(p.ik_reason, "") << jump << " m: " << p.ik_detail;
+      ++executed;
+    } else if (m > sim::kTrackingTol) {
+      EXPECT_TRUE(p.ik_reason == "ik" || p.ik_reason == "joint-limit") << jump << " m: missed by " << m;
+      EXPECT_EQ(p.ik_fail_sample, int(k)) << p.ik_detail;
+      ++refused;
+    }
+  }
+  EXPECT_GT(executed, 0);
+  EXPECT_GT(refused, 0);
 }
 
 TEST(Episode, TheSameEpisodeTwiceGivesTheSameResult) {
