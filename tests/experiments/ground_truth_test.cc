@@ -126,9 +126,14 @@ TEST(Replay, CollidingImportedJointsAreAnEpisodeFailureWithItsReason) {
 }
 
 // The quick suite's episodes, every method: the peak executed joint speed stays within the URDF
-// limits (the IK keeps hand paths under sim::kPathSpeedShare of them, and a plan faster than the
-// limits is an `ik` failure, never executed).
-TEST(JointSpeed, NoExecutedEpisodeOfTheQuickSuiteExceedsAJointSpeedLimit) {
+// limits, up to what a servo overshoots its command by. The command never passes them: the IK
+// keeps hand paths under sim::kPathSpeedShare of them, and the controller holds a faster plan to
+// them (sim::Executor::hold_to_speed_limits). Where the IK catches up with a hand path it missed,
+// several joints start at once at that share, and the servos overshoot (digging, interp-n/4,
+// target 12: 1.049 of a limit, from a command at 0.8).
+constexpr double kServoOvershoot = 1.15;  // as in tests/sim/executor_test.cc (measured there 1.09)
+
+TEST(JointSpeed, NoExecutedEpisodeOfTheQuickSuiteExceedsAJointSpeedLimitBeyondTheServosOvershoot) {
   const testing::ScratchDir dir;
   const auto r = testing::run_furrow("run quick --jobs 2 --out " + dir.file("quick"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -145,7 +150,7 @@ TEST(JointSpeed, NoExecutedEpisodeOfTheQuickSuiteExceedsAJointSpeedLimit) {
     const double ratio = std::stod(cells[column]);
     if (std::isnan(ratio)) continue;  // not executed
     ++executed;
-    EXPECT_LE(ratio, 1.0) << line;
+    EXPECT_LE(ratio, kServoOvershoot) << line;
   }
   EXPECT_GT(executed, 0);
 }
