@@ -129,7 +129,7 @@ TEST(Replay, CollidingImportedJointsAreAnEpisodeFailureWithItsReason) {
 // limits, up to what a servo overshoots its command by. The command never passes them: the IK
 // keeps hand paths under sim::kPathSpeedShare of them, and the controller holds a faster plan to
 // them (sim::Executor::hold_to_speed_limits). Where the IK catches up with a hand path it missed,
-// several joints start at once at that share, and the servos overshoot (digging, interp-n/4,
+// joint after joint runs at that share, and the servos overshoot it (digging, interp-n/4,
 // target 12: 1.049 of a limit, from a command at 0.8).
 constexpr double kServoOvershoot = 1.15;  // as in tests/sim/executor_test.cc (measured there 1.09)
 
